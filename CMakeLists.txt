@@ -1,0 +1,88 @@
+# Cylindrical parameterization of tubular surfaces: a header-only CGAL package.
+# The library is an INTERFACE target; tests, examples (with the command-line tool)
+# and benchmarks are built when their dependencies are found.
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_Cylindrical_parameterization VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# CGAL otherwise warns about (and may slow down) a non-Release build type.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+option(CYLINDRICAL_BUILD_TESTS "Build the test suite" ON)
+option(CYLINDRICAL_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
+option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
+option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+
+add_library(CGAL_Cylindrical_parameterization INTERFACE)
+add_library(CGAL::Cylindrical_parameterization ALIAS CGAL_Cylindrical_parameterization)
+target_include_directories(CGAL_Cylindrical_parameterization INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(CGAL_Cylindrical_parameterization INTERFACE cxx_std_17)
+target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+
+# CHOLMOD (supernodal Cholesky) makes the linear solves of large meshes several
+# times faster than Eigen's own SimplicialLDLT, which remains the fallback.
+set(CYLINDRICAL_HAVE_CHOLMOD FALSE)
+if(CYLINDRICAL_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    add_library(CGAL_Cylindrical_parameterization_cholmod INTERFACE)
+    target_include_directories(CGAL_Cylindrical_parameterization_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(CGAL_Cylindrical_parameterization_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+    target_compile_definitions(CGAL_Cylindrical_parameterization_cholmod INTERFACE CGAL_CYLINDRICAL_USE_CHOLMOD)
+    set(CYLINDRICAL_HAVE_CHOLMOD TRUE)
+    message(STATUS "Sparse Cholesky: CHOLMOD (${CHOLMOD_LIBRARY})")
+  endif()
+endif()
+if(NOT CYLINDRICAL_HAVE_CHOLMOD)
+  message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT (CHOLMOD not found)")
+endif()
+
+# Everything the project's own programs link: the library plus the optional solver.
+add_library(cylindrical_programs INTERFACE)
+target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization)
+if(CYLINDRICAL_HAVE_CHOLMOD)
+  target_link_libraries(cylindrical_programs INTERFACE CGAL_Cylindrical_parameterization_cholmod)
+endif()
+
+if(CYLINDRICAL_BUILD_EXAMPLES)
+  add_subdirectory(examples/Cylindrical_parameterization)
+endif()
+if(CYLINDRICAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Cylindrical_parameterization)
+endif()
+if(CYLINDRICAL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+add_subdirectory(doc)
+
+# Install: headers plus a CMake package, so users write
+#   find_package(CGAL_Cylindrical_parameterization) and link
+#   CGAL::Cylindrical_parameterization.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Cylindrical_parameterization EXPORT CGAL_Cylindrical_parameterizationTargets)
+install(EXPORT CGAL_Cylindrical_parameterizationTargets NAMESPACE CGAL::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
+configure_package_config_file(cmake/CGAL_Cylindrical_parameterizationConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfig.cmake
+              ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian packages this project builds, tests and documents with.
+# Safe to run again: apt-get skips what is already there. Needs root (or sudo).
+set -euo pipefail
+packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
+          libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
+          doxygen clang libclang-rt-14-dev libcgal-demo)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  echo "Installing: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

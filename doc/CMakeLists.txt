@@ -1,0 +1,1 @@
+# documentation targets come with the manual issue
