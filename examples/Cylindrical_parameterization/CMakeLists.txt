@@ -1,1 +1,3 @@
-# examples
+# The command-line tool and the small examples of the manual.
+add_executable(cylindrical_parameterization cylindrical_parameterization.cpp)
+target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_programs)

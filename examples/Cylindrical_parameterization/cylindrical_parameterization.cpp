@@ -1,0 +1,141 @@
+// The command-line tool: reads a tube, maps it onto the cylinder, writes the map as OBJ
+// (and optionally the measures as JSON). Every output appears whole or not at all.
+#include "Command_line_options.h"
+#include "Stats_json.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Cylindrical_OBJ.h>
+#include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using Kernel = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using halfedge_descriptor = boost::graph_traits<Mesh>::halfedge_descriptor;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point& start)
+{
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return s;
+}
+
+// The border halfedge of the boundary holding the boundary vertex of lowest index: a
+// deterministic choice that makes generated tubes start at v = 0.
+halfedge_descriptor first_border_halfedge(const Mesh& mesh)
+{
+  halfedge_descriptor best;
+  for(halfedge_descriptor h : halfedges(mesh))
+    if(is_border(h, mesh) && (best == Mesh::null_halfedge() || target(h, mesh) < target(best, mesh)))
+      best = h;
+  return best;
+}
+
+int fail(const std::string& message)
+{
+  std::cerr << "cylindrical_parameterization: " << message << "\n";
+  return 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Command_line_options options;
+  const std::string problem = parse_command_line(argc, argv, options);
+  if(options.help)
+  {
+    std::cout << usage();
+    return 0;
+  }
+  if(!problem.empty())
+  {
+    std::cerr << "cylindrical_parameterization: " << problem << "\n" << usage();
+    return 2;
+  }
+
+  auto start = std::chrono::steady_clock::now();
+  Run_summary summary;
+  summary.input = options.input;
+  summary.method = options.method;
+  summary.solver = SMP::internal::Cylindrical::Sparse_cholesky::name();
+  summary.automatic_height = options.automatic_height;
+
+  Mesh mesh;
+  const SMP::IO::Tubular_mesh_reading reading = SMP::IO::read_tubular_mesh(options.input, mesh);
+  summary.seconds.emplace_back("read_and_check", seconds_since(start));
+  if(!reading.check.is_valid())
+    return fail(std::string(SMP::cylindrical_error_message(reading.check.code)) + ": " + reading.check.message);
+  summary.repaired_edges = reading.repaired_edges;
+  if(reading.repaired_edges > 0 && !options.quiet)
+    std::cerr << "repaired: split " << reading.repaired_edges
+              << " interior edges that joined two vertices of one boundary\n";
+
+  // Open every output before computing, so an unwritable path fails early and cleanly.
+  SMP::IO::Atomic_output_file obj(options.output);
+  if(!obj.is_open())
+    return fail("cannot write '" + options.output + "'");
+  std::unique_ptr<SMP::IO::Atomic_output_file> json;
+  if(!options.stats_json.empty())
+  {
+    json.reset(new SMP::IO::Atomic_output_file(options.stats_json));
+    if(!json->is_open())
+      return fail("cannot write '" + options.stats_json + "'");
+  }
+
+  auto uvmap = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+  auto turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
+  const halfedge_descriptor bhd = first_border_halfedge(mesh);
+  const auto weights = options.weights == "cotangent" ? SMP::Cylindrical_weights::Cotangent
+                                                      : SMP::Cylindrical_weights::Mean_value;
+  SMP::Cylindrical_parameterization_report report;
+  SMP::Error_code code = SMP::OK;
+  {
+    SMP::Harmonic_cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
+      turns, SMP::parameters::cylinder_height(options.height)
+               .automatic_cylinder_height(options.automatic_height)
+               .cylindrical_weights(weights));
+    code = parameterizer.parameterize(mesh, bhd, uvmap);
+    report = parameterizer.report();
+  }
+  for(const auto& phase : report.phase_seconds)
+    summary.seconds.emplace_back(phase.first, phase.second);
+  seconds_since(start);
+  if(code != SMP::OK)
+    return fail(std::string(SMP::cylindrical_error_message(code)) + ": " + report.message);
+
+  summary.height = report.height;
+  summary.vertices = num_vertices(mesh);
+  summary.faces = num_faces(mesh);
+  summary.distortion = SMP::measure_cylindrical_distortion(mesh, uvmap, turns, report.height);
+  summary.seconds.emplace_back("measures", seconds_since(start));
+
+  if(!SMP::IO::write_cylindrical_OBJ(obj.stream(), mesh, uvmap, turns))
+    return fail("writing '" + options.output + "' failed");
+  summary.seconds.emplace_back("write", seconds_since(start));
+  double total = 0;
+  for(const auto& s : summary.seconds)
+    total += s.second;
+  summary.seconds.emplace_back("total", total);
+  if(json)
+    write_stats_json(json->stream(), summary);
+  if(!obj.commit() || (json && !json->commit()))
+    return fail("writing the output failed");
+
+  if(!options.quiet)
+    std::cerr << "mapped " << summary.faces << " faces onto the cylinder of height " << summary.height
+              << " (" << options.method << "): symmetric stretch " << summary.distortion.symmetric_stretch
+              << ", L2 stretch " << summary.distortion.l2_stretch << ", " << summary.distortion.flipped_faces
+              << " flipped faces, " << total << " s\nwrote " << options.output << "\n";
+  return 0;
+}

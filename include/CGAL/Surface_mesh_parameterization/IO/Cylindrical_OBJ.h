@@ -1,0 +1,71 @@
+// Writes a map onto the cylinder as a Wavefront OBJ for other tools: `v x y z` per vertex
+// in the mesh's vertex order, `vt u v` per face corner with u lifted along the face's
+// halfedges (a face across the seam has corners like 0.98 and 1.03), `f a/ta b/tb c/tc`.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_CYLINDRICAL_OBJ_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_CYLINDRICAL_OBJ_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <limits>
+#include <ostream>
+#include <string>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace IO {
+
+/// \ingroup PkgCylindricalParameterizationIO
+///
+/// \brief writes `tm` with its map onto the cylinder `(uvmap, turns_map)` to `os` as OBJ.
+///
+/// \param material_library if not empty, an `mtllib` line naming it and a `usemtl`
+///        line for `material` are written, so viewers show a texture.
+/// \return `os.good()` after writing
+template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap,
+          class NamedParameters = parameters::Default_named_parameters>
+bool write_cylindrical_OBJ(std::ostream& os, const TriangleMesh& tm, VertexUVMap uvmap,
+                           HalfedgeTurnsMap turns_map, const std::string& material_library = std::string(),
+                           const std::string& material = "cylindrical_texture",
+                           const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
+  const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, 1.0);
+  const auto& mesh = view.mesh();
+
+  os.precision(std::numeric_limits<double>::max_digits10);
+  os << "# map onto the cylinder: vt u v, u in turns (lifted per face), v in [0, h]\n";
+  if(!material_library.empty())
+    os << "mtllib " << material_library << "\n";
+  for(const auto& p : mesh.points)
+    os << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  for(int f = 0; f < mesh.number_of_faces(); ++f)
+  {
+    const auto lifted = internal::Cylindrical::lifted_face_u(mesh, map, f);
+    for(int i = 0; i < 3; ++i)
+      os << "vt " << lifted[i] << ' ' << map.v[mesh.faces[f][i]] << '\n';
+  }
+  if(!material_library.empty())
+    os << "usemtl " << material << "\n";
+  for(int f = 0; f < mesh.number_of_faces(); ++f)
+  {
+    os << 'f';
+    for(int i = 0; i < 3; ++i)
+      os << ' ' << mesh.faces[f][i] + 1 << '/' << 3 * f + i + 1;
+    os << '\n';
+  }
+  return os.good();
+}
+
+} // namespace IO
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_IO_CYLINDRICAL_OBJ_H

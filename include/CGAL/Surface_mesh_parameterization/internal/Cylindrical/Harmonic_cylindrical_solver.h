@@ -1,0 +1,377 @@
+// The linear cylindrical map on arrays: v harmonic with v = 0 and v = h on the two
+// boundaries, u a harmonic one-form of period 1 around the tube, and the conformal
+// modulus that gives the automatic height. The period enters through a closed one-form
+// dual to a path of faces from one boundary to the other: the cut exists only in the
+// right-hand side of the solve, never in the result.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_HARMONIC_CYLINDRICAL_SOLVER_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_HARMONIC_CYLINDRICAL_SOLVER_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
+
+#include <Eigen/Sparse>
+
+#include <cmath>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+
+/// \ingroup PkgCylindricalParameterizationEnums
+/// Edge weights of the linear cylindrical map.
+enum class Cylindrical_weights
+{
+  /// Floater's mean value weights, symmetrized: always positive, so the map is
+  /// bijective (a Tutte embedding of the annulus with both boundaries on lines).
+  Mean_value,
+  /// Cotangent weights: the discrete conformal map, boundaries free to slide along their
+  /// lines. Negative weights on obtuse meshes can fold; such a result is an error.
+  Cotangent
+};
+
+namespace internal {
+namespace Cylindrical {
+
+/// Symmetric edge weights, one per corner halfedge (twins share the value), such that
+/// the energy is sum over edges of w (f_j - f_i)^2.
+inline std::vector<double> edge_weights(const Tube_mesh& mesh, Cylindrical_weights kind)
+{
+  auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross_norm = [](const Vec3& a, const Vec3& b) {
+    const double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
+    return std::sqrt(x * x + y * y + z * z);
+  };
+  // half-weights per corner halfedge; twins are summed by the caller's assembly
+  std::vector<double> w(3 * mesh.faces.size(), 0.0);
+  for(int f = 0; f < mesh.number_of_faces(); ++f)
+  {
+    const Triangle& t = mesh.faces[f];
+    for(int i = 0; i < 3; ++i)
+    {
+      const Vec3& pi = mesh.points[t[i]];
+      const Vec3& pj = mesh.points[t[(i + 1) % 3]];
+      const Vec3& pk = mesh.points[t[(i + 2) % 3]];
+      if(kind == Cylindrical_weights::Cotangent)
+      {
+        // corner i -> i+1 gets half the cotangent of the angle at k
+        const Vec3 a = sub(pi, pk), b = sub(pj, pk);
+        w[3 * f + i] = 0.5 * dot(a, b) / cross_norm(a, b);
+      }
+      else
+      {
+        // tan(theta/2) of the angle at i, over the edge length, for both edges at i:
+        // lambda_ij + lambda_ji is symmetrized by averaging (halved once more below)
+        const Vec3 a = sub(pj, pi), b = sub(pk, pi);
+        const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b));
+        const double tan_half = cross_norm(a, b) / (la * lb + dot(a, b));
+        w[3 * f + i] += 0.25 * tan_half / la;
+        w[3 * f + (i + 2) % 3] += 0.25 * tan_half / lb;
+      }
+    }
+  }
+  return w;
+}
+
+/// A closed one-form (one integer per corner halfedge, twins opposite) whose sum is +1
+/// around the first boundary (face-side halfedges) and -1 around the second: it crosses
+/// a shortest path of faces between the two boundaries.
+inline std::vector<int> period_one_form(const Tube_mesh& mesh, const std::vector<int>& opposite)
+{
+  const int nf = mesh.number_of_faces();
+  std::vector<int> form(3 * nf, 0);
+  auto boundary_corner = [&](int f, std::int8_t label) {
+    for(int i = 0; i < 3; ++i)
+    {
+      const int c = 3 * f + i;
+      if(opposite[c] == -1 && mesh.boundary[corner_source(mesh, c)] == label &&
+         mesh.boundary[corner_target(mesh, c)] == label)
+        return c;
+    }
+    return -1;
+  };
+  std::vector<int> entry(nf, -1); // corner through which BFS entered each face
+  std::queue<int> queue;
+  for(int f = 0; f < nf; ++f)
+  {
+    const int c = boundary_corner(f, FIRST_BOUNDARY);
+    if(c != -1)
+    {
+      entry[f] = c;
+      queue.push(f);
+    }
+  }
+  int last = -1, exit_corner = -1;
+  while(!queue.empty() && last == -1)
+  {
+    const int f = queue.front();
+    queue.pop();
+    const int c2 = boundary_corner(f, SECOND_BOUNDARY);
+    if(c2 != -1)
+    {
+      last = f;
+      exit_corner = c2;
+      break;
+    }
+    for(int i = 0; i < 3; ++i)
+    {
+      const int o = opposite[3 * f + i];
+      if(o != -1 && entry[o / 3] == -1)
+      {
+        entry[o / 3] = o;
+        queue.push(o / 3);
+      }
+    }
+  }
+  if(last == -1)
+    return {};
+  // Walk back: the path leaves each face through `exit` (+1 on its side, -1 on the
+  // twin) and enters through `entry`; negated so the first boundary winds +1.
+  for(int f = last, out = exit_corner;;)
+  {
+    form[out] -= 1;
+    if(opposite[out] != -1)
+      form[opposite[out]] += 1;
+    const int in = entry[f];
+    if(opposite[in] == -1)
+    {
+      form[in] += 1; // the path came in from the first boundary
+      break;
+    }
+    out = opposite[in];
+    f = out / 3;
+  }
+  return form;
+}
+
+/// Sum over edges of w (f_j - f_i + form_ij)^2 halved per corner (each edge is seen once
+/// from each side, boundary edges once with their full weight folded in by assembly).
+struct Laplacian_system
+{
+  Eigen::SparseMatrix<double> matrix;
+  std::vector<int> unknown; // vertex -> row, or -1 for fixed vertices
+};
+
+/// Assembles the Laplacian restricted to the vertices with `is_free`, for the energy
+/// sum over edges of w_e (x_j - x_i)^2 (w_e the sum of its corners' weights).
+inline Laplacian_system assemble_laplacian(const Tube_mesh& mesh, const std::vector<double>& w,
+                                           const std::vector<char>& is_free)
+{
+  Laplacian_system s;
+  s.unknown.assign(mesh.number_of_vertices(), -1);
+  int n = 0;
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    if(is_free[i])
+      s.unknown[i] = n++;
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(3 * w.size() + n);
+  std::vector<double> diagonal(n, 0.0);
+  for(std::size_t c = 0; c < w.size(); ++c)
+  {
+    const int i = s.unknown[corner_source(mesh, static_cast<int>(c))];
+    const int j = s.unknown[corner_target(mesh, static_cast<int>(c))];
+    if(i != -1) diagonal[i] += w[c];
+    if(j != -1) diagonal[j] += w[c];
+    if(i != -1 && j != -1)
+    {
+      triplets.emplace_back(std::max(i, j), std::min(i, j), -w[c]);
+    }
+  }
+  for(int i = 0; i < n; ++i)
+    triplets.emplace_back(i, i, diagonal[i]);
+  s.matrix.resize(n, n);
+  s.matrix.setFromTriplets(triplets.begin(), triplets.end()); // lower triangle, duplicates summed
+  return s;
+}
+
+/// Right-hand side of the energy sum_c w_c (x_t - x_s + jump_c)^2 for the free vertices,
+/// with the fixed vertices at `x`.
+inline Eigen::VectorXd laplacian_rhs(const Tube_mesh& mesh, const Laplacian_system& s,
+                                     const std::vector<double>& w, const std::vector<double>& x,
+                                     const std::vector<double>* jump)
+{
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(s.matrix.rows());
+  for(std::size_t c = 0; c < w.size(); ++c)
+  {
+    const int vs = corner_source(mesh, static_cast<int>(c)), vt = corner_target(mesh, static_cast<int>(c));
+    const int i = s.unknown[vs], j = s.unknown[vt];
+    const double g = jump ? (*jump)[c] : 0.0;
+    // d/dx_s of w (x_t - x_s + g)^2 / 2 -> rows gather w * (fixed neighbours + g)
+    if(i != -1) b[i] += w[c] * ((j == -1 ? x[vt] : 0.0) + g);
+    if(j != -1) b[j] += w[c] * ((i == -1 ? x[vs] : 0.0) - g);
+  }
+  return b;
+}
+
+inline bool solve_free(const Tube_mesh& mesh, const Laplacian_system& s, const Sparse_cholesky& solver,
+                       const std::vector<double>& w, std::vector<double>& x, const std::vector<double>* jump)
+{
+  Eigen::VectorXd sol;
+  if(!solver.solve(laplacian_rhs(mesh, s, w, x, jump), sol))
+    return false;
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    if(s.unknown[i] != -1)
+      x[i] = sol[s.unknown[i]];
+  return true;
+}
+
+/// Cotangent weights of the conformal modulus: the weight of each corner halfedge.
+inline std::vector<char> interior_vertices(const Tube_mesh& mesh)
+{
+  std::vector<char> free(mesh.number_of_vertices());
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    free[i] = (mesh.boundary[i] == INTERIOR);
+  return free;
+}
+
+/// The height of the cylinder of radius 1 conformally equivalent to the tube: 2 pi / E,
+/// E the Dirichlet energy of the harmonic function 0 on one boundary and 1 on the other.
+/// Returns a non-positive number when the solve fails.
+inline double conformal_height(const Tube_mesh& mesh)
+{
+  const std::vector<double> w = edge_weights(mesh, Cylindrical_weights::Cotangent);
+  const Laplacian_system s = assemble_laplacian(mesh, w, interior_vertices(mesh));
+  Sparse_cholesky solver;
+  std::vector<double> f(mesh.number_of_vertices());
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    f[i] = (mesh.boundary[i] == SECOND_BOUNDARY) ? 1.0 : 0.0;
+  if(s.matrix.rows() > 0 && (!solver.factorize(s.matrix) || !solve_free(mesh, s, solver, w, f, nullptr)))
+    return -1;
+  double energy = 0;
+  for(std::size_t c = 0; c < w.size(); ++c)
+  {
+    const double d = f[corner_target(mesh, static_cast<int>(c))] - f[corner_source(mesh, static_cast<int>(c))];
+    energy += w[c] * d * d;
+  }
+  return Cylinder_domain_traits::unrolled_period() / energy;
+}
+
+/// Fixes the lifted u of the boundary vertices by arc length, consistent with `form`:
+/// along the first boundary's face-side halfedges u grows by length / perimeter, along
+/// the second's it decreases. The second boundary starts at 0 (the twist is added later).
+inline void boundary_arc_length_u(const Tube_mesh& mesh, const std::vector<int>& opposite,
+                                  const std::vector<int>& form, std::vector<double>& u)
+{
+  std::vector<int> next_corner(mesh.number_of_vertices(), -1);
+  for(std::size_t c = 0; c < opposite.size(); ++c)
+    if(opposite[c] == -1)
+      next_corner[corner_source(mesh, static_cast<int>(c))] = static_cast<int>(c);
+  auto length = [&](int c) {
+    const Vec3& a = mesh.points[corner_source(mesh, c)];
+    const Vec3& b = mesh.points[corner_target(mesh, c)];
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  std::vector<char> done(mesh.number_of_vertices(), 0);
+  for(int start = 0; start < mesh.number_of_vertices(); ++start)
+  {
+    if(mesh.boundary[start] == INTERIOR || done[start])
+      continue;
+    const double direction = (mesh.boundary[start] == FIRST_BOUNDARY) ? 1.0 : -1.0;
+    double perimeter = 0;
+    for(int v = start, c; !(v == start && perimeter > 0); v = corner_target(mesh, c))
+    {
+      c = next_corner[v];
+      perimeter += length(c);
+    }
+    u[start] = 0;
+    done[start] = 1;
+    for(int v = start, c; ; v = corner_target(mesh, c))
+    {
+      c = next_corner[v];
+      const int t = corner_target(mesh, c);
+      if(t == start)
+        break;
+      u[t] = u[v] - form[c] + direction * length(c) / perimeter;
+      done[t] = 1;
+    }
+  }
+}
+
+/// Wraps lifted values into a map: u in [0,1) and turns per corner.
+inline void wrap_into_map(const Tube_mesh& mesh, const std::vector<double>& lifted_u,
+                          const std::vector<int>& form, Cylindrical_map& map)
+{
+  map.u.resize(mesh.number_of_vertices());
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    map.u[i] = Cylinder_domain_traits::wrap(lifted_u[i]);
+  map.turns.resize(3 * mesh.faces.size());
+  for(std::size_t c = 0; c < map.turns.size(); ++c)
+  {
+    const int s = corner_source(mesh, static_cast<int>(c)), t = corner_target(mesh, static_cast<int>(c));
+    map.turns[c] = Cylinder_domain_traits::turns_for(map.u[s], map.u[t], lifted_u[t] - lifted_u[s] + form[c]);
+  }
+}
+
+/// Computes the linear map of `mesh` (boundaries labelled) onto the cylinder of height
+/// `height`. Does not check the result.
+inline Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int>& opposite,
+                                           Cylindrical_weights weights, double height,
+                                           Cylindrical_map& map)
+{
+  const int nv = mesh.number_of_vertices();
+  const std::vector<double> w = edge_weights(mesh, weights);
+  const std::vector<int> form = period_one_form(mesh, opposite);
+  if(form.empty())
+    return ERROR_NOT_A_TUBE;
+  std::vector<double> jump(form.begin(), form.end());
+
+  // v: Dirichlet on both boundaries.
+  const Laplacian_system interior = assemble_laplacian(mesh, w, interior_vertices(mesh));
+  Sparse_cholesky interior_solver;
+  if(interior.matrix.rows() > 0 && !interior_solver.factorize(interior.matrix))
+    return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  map.height = height;
+  map.v.assign(nv, 0.0);
+  for(int i = 0; i < nv; ++i)
+    if(mesh.boundary[i] == SECOND_BOUNDARY)
+      map.v[i] = height;
+  if(interior.matrix.rows() > 0 && !solve_free(mesh, interior, interior_solver, w, map.v, nullptr))
+    return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  for(int i = 0; i < nv; ++i) // the maximum principle holds up to rounding
+    if(mesh.boundary[i] == INTERIOR)
+      map.v[i] = std::min(height, std::max(0.0, map.v[i]));
+
+  std::vector<double> u(nv, 0.0);
+  if(weights == Cylindrical_weights::Mean_value)
+  {
+    // u: arc length on both boundaries, harmonic inside; then the twist t of the second
+    // boundary that minimizes the energy: u + t * v / h, since v / h is the harmonic
+    // function 0 on the first boundary and 1 on the second.
+    boundary_arc_length_u(mesh, opposite, form, u);
+    if(interior.matrix.rows() > 0 && !solve_free(mesh, interior, interior_solver, w, u, &jump))
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    double cross = 0, square = 0;
+    for(std::size_t c = 0; c < w.size(); ++c)
+    {
+      const int s = corner_source(mesh, static_cast<int>(c)), t = corner_target(mesh, static_cast<int>(c));
+      const double du = u[t] - u[s] + jump[c], dphi = (map.v[t] - map.v[s]) / height;
+      cross += w[c] * du * dphi;
+      square += w[c] * dphi * dphi;
+    }
+    const double twist = -cross / square;
+    for(int i = 0; i < nv; ++i)
+      u[i] += twist * map.v[i] / height;
+  }
+  else
+  {
+    // u: free everywhere (natural boundary conditions) but one vertex pinned at 0.
+    std::vector<char> free(nv, 1);
+    free[0] = 0;
+    const Laplacian_system all = assemble_laplacian(mesh, w, free);
+    Sparse_cholesky all_solver;
+    if(!all_solver.factorize(all.matrix) || !solve_free(mesh, all, all_solver, w, u, &jump))
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  }
+  wrap_into_map(mesh, u, form, map);
+  return OK;
+}
+
+} // namespace Cylindrical
+} // namespace internal
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_HARMONIC_CYLINDRICAL_SOLVER_H
