@@ -84,6 +84,11 @@ inline Tube_check_result make_defect(Error_code code, Tube_defect defect, std::s
   return r;
 }
 
+inline bool is_finite_point(const std::array<double, 3>& p)
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
 template <class Point>
 bool is_finite_point(const Point& p)
 {

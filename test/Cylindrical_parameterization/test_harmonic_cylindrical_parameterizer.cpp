@@ -1,0 +1,209 @@
+// Tests of the linear cylindrical map, the checker and the measures: bijective results
+// on every generated tube, the analytic answer on the straight cylinder, the conformal
+// modulus, errors that leave the user's maps untouched, and a checker that catches
+// broken maps.
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
+#include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using Kernel = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
+using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
+using Harmonic = SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map>;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Mapped_tube
+{
+  Mesh mesh;
+  UV_map uv;
+  Turns_map turns;
+  // call after the mesh is built: generators clear the mesh and its property maps
+  void attach_maps()
+  {
+    uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv", Kernel::Point_2(-7, -7)).first;
+    turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
+  }
+};
+
+// Largest circular distance, over all vertices, between u and the analytic angle/2pi up
+// to one rotation, and largest |v - z/R|.
+std::pair<double, double> analytic_error(const Mapped_tube& t, double radius)
+{
+  double offset = 0, worst_u = 0, worst_v = 0;
+  bool first = true;
+  for(auto v : vertices(t.mesh))
+  {
+    const auto& p = t.mesh.point(v);
+    const double angle = std::atan2(p.y(), p.x()) / (2 * pi);
+    const double d = t.uv[v].x() - angle;
+    if(first)
+      offset = d, first = false;
+    const double e = d - offset;
+    worst_u = std::max(worst_u, std::abs(e - std::round(e)));
+    worst_v = std::max(worst_v, std::abs(t.uv[v].y() - p.z() / radius));
+  }
+  return {worst_u, worst_v};
+}
+
+} // namespace
+
+TEST(HarmonicCylindricalParameterizer, EveryGeneratedTubeIsBijective)
+{
+  for(SMP::Tube_shape shape : SMP::all_tube_shapes)
+    for(int faces : {1500, 6000})
+    {
+      Mapped_tube t;
+      SMP::make_tube(shape, faces, t.mesh);
+      t.attach_maps();
+      Harmonic parameterizer(t.turns, SMP::parameters::cylinder_height(3.0));
+      const auto bhd = SMP::first_boundary_halfedge(t.mesh);
+      ASSERT_EQ(parameterizer.parameterize(t.mesh, bhd, t.uv), SMP::OK)
+        << SMP::tube_shape_name(shape) << ": " << parameterizer.report().message;
+      const auto check = SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 3.0);
+      EXPECT_TRUE(check.valid) << SMP::tube_shape_name(shape) << ": " << check.first_failure;
+      EXPECT_EQ(SMP::measure_cylindrical_distortion(t.mesh, t.uv, t.turns, 3.0).flipped_faces, 0u);
+    }
+}
+
+TEST(HarmonicCylindricalParameterizer, StraightCylinderIsTheAnalyticMap)
+{
+  for(auto weights : {SMP::Cylindrical_weights::Mean_value, SMP::Cylindrical_weights::Cotangent})
+  {
+    const double radius = 2, length = 6;
+    Mapped_tube t;
+    SMP::make_straight_tube(t.mesh, radius, length, 64, 48);
+    t.attach_maps();
+    Harmonic parameterizer(t.turns, SMP::parameters::cylinder_height(length / radius).cylindrical_weights(weights));
+    ASSERT_EQ(parameterizer.parameterize(t.mesh, SMP::first_boundary_halfedge(t.mesh), t.uv), SMP::OK);
+    const auto d = SMP::measure_cylindrical_distortion(t.mesh, t.uv, t.turns, length / radius);
+    EXPECT_NEAR(d.symmetric_stretch, 1.0, 0.01);
+    const auto error = analytic_error(t, radius);
+    EXPECT_LT(error.first, 1e-3);
+    EXPECT_LT(error.second, 1e-2);
+  }
+}
+
+TEST(HarmonicCylindricalParameterizer, AutomaticHeightIsLengthOverRadius)
+{
+  for(double length : {2.0, 5.0, 12.0})
+  {
+    const double radius = 1.5;
+    Mapped_tube t;
+    SMP::make_straight_tube(t.mesh, radius, length, 64, int(64 * length / (2 * pi * radius)) + 1);
+    t.attach_maps();
+    Harmonic parameterizer(t.turns, SMP::parameters::automatic_cylinder_height(true));
+    ASSERT_EQ(parameterizer.parameterize(t.mesh, SMP::first_boundary_halfedge(t.mesh), t.uv), SMP::OK);
+    EXPECT_NEAR(parameterizer.report().height, length / radius, 0.01 * length / radius);
+  }
+}
+
+TEST(HarmonicCylindricalParameterizer, WorksThroughCgalParameterize)
+{
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Spring, 3000, mesh);
+  auto uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+  SMP::Harmonic_cylindrical_parameterizer_3<Mesh> parameterizer(SMP::parameters::cylinder_height(10.0));
+  const auto bhd = SMP::first_boundary_halfedge(mesh);
+  ASSERT_EQ(SMP::parameterize(mesh, parameterizer, bhd, uv), SMP::OK);
+  // the copy made by parameterize() shares its turns and report with `parameterizer`
+  EXPECT_EQ(parameterizer.report().code, SMP::OK);
+  EXPECT_TRUE(SMP::check_cylindrical_parameterization(mesh, bhd, uv, parameterizer.turns_map(), 10.0).valid);
+}
+
+TEST(HarmonicCylindricalParameterizer, ErrorsLeaveTheMapsUntouched)
+{
+  Mapped_tube t;
+  SMP::make_straight_tube(t.mesh, 1, 4, 16, 8);
+    t.attach_maps();
+  const auto bhd = SMP::first_boundary_halfedge(t.mesh);
+  Harmonic bad_height(t.turns, SMP::parameters::cylinder_height(-1.0));
+  EXPECT_EQ(bad_height.parameterize(t.mesh, bhd, t.uv), SMP::ERROR_WRONG_PARAMETER);
+  Harmonic parameterizer(t.turns);
+  EXPECT_EQ(parameterizer.parameterize(t.mesh, next(opposite(bhd, t.mesh), t.mesh), t.uv), SMP::ERROR_WRONG_PARAMETER);
+  for(auto v : vertices(t.mesh))
+    ASSERT_EQ(t.uv[v], Kernel::Point_2(-7, -7));
+
+  Mapped_tube disk;
+  CGAL::make_grid(4, 4, disk.mesh, true);
+  disk.attach_maps();
+  std::vector<Kernel::Point_3> moved; // make_grid is 2D; lift it
+  for(auto v : vertices(disk.mesh))
+    disk.mesh.point(v) = Kernel::Point_3(disk.mesh.point(v).x(), disk.mesh.point(v).y(), 0);
+  Harmonic on_disk(disk.turns);
+  EXPECT_EQ(on_disk.parameterize(disk.mesh, *halfedges(disk.mesh).begin(), disk.uv), SMP::ERROR_NOT_A_TUBE);
+  EXPECT_NE(on_disk.report().message.find("boundary loops"), std::string::npos);
+}
+
+TEST(CylindricalChecker, CatchesBrokenMaps)
+{
+  Mapped_tube t;
+  SMP::make_tube(SMP::Tube_shape::Bent, 2000, t.mesh);
+      t.attach_maps();
+  const auto bhd = SMP::first_boundary_halfedge(t.mesh);
+  Harmonic parameterizer(t.turns, SMP::parameters::cylinder_height(2.0));
+  ASSERT_EQ(parameterizer.parameterize(t.mesh, bhd, t.uv), SMP::OK);
+  ASSERT_TRUE(SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.0).valid);
+  EXPECT_FALSE(SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.5).valid)
+    << "the faces cover h = 2, not 2.5";
+
+  // one more turn on an interior halfedge and its twin: faces wind, the twins still cancel
+  Mesh::Halfedge_index h = *halfedges(t.mesh).begin();
+  while(is_border_edge(h, t.mesh))
+    h = Mesh::Halfedge_index(std::size_t(h) + 1);
+  t.turns[h] += 1;
+  t.turns[opposite(h, t.mesh)] -= 1;
+  const auto winding = SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.0);
+  EXPECT_FALSE(winding.valid);
+  EXPECT_NE(winding.first_failure.find("winds"), std::string::npos) << winding.first_failure;
+  t.turns[h] -= 1;
+  t.turns[opposite(h, t.mesh)] += 1;
+
+  // an interior vertex moved onto a neighbour's far side folds its faces
+  Mesh::Vertex_index interior;
+  for(auto v : vertices(t.mesh))
+    if(!is_border(v, t.mesh)) { interior = v; break; }
+  const Kernel::Point_2 saved = t.uv[interior];
+  const auto neighbour = source(halfedge(interior, t.mesh), t.mesh);
+  const Kernel::Point_2 n = t.uv[neighbour];
+  t.uv[interior] = Kernel::Point_2(n.x() + 0.5 * (n.x() - saved.x()), n.y() + 2 * (n.y() - saved.y()));
+  const auto fold = SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.0);
+  EXPECT_FALSE(fold.valid);
+  EXPECT_GT(fold.non_positive_faces, 0u);
+  t.uv[interior] = saved;
+
+  // a boundary vertex off its row
+  const auto b = target(bhd, t.mesh);
+  t.uv[b] = Kernel::Point_2(t.uv[b].x(), 1e-9);
+  EXPECT_FALSE(SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.0).valid);
+}
+
+TEST(CylindricalDistortion, IsometryScoresOneAndScalingDoesNotMatter)
+{
+  for(double scale : {1e-3, 1.0, 1e3})
+  {
+    Mapped_tube t;
+    SMP::make_straight_tube(t.mesh, scale, 3 * scale, 96, 40);
+    t.attach_maps();
+    Harmonic parameterizer(t.turns, SMP::parameters::cylinder_height(3.0));
+    ASSERT_EQ(parameterizer.parameterize(t.mesh, SMP::first_boundary_halfedge(t.mesh), t.uv), SMP::OK);
+    const auto d = SMP::measure_cylindrical_distortion(t.mesh, t.uv, t.turns, 3.0);
+    EXPECT_NEAR(d.l2_stretch, 1.0, 0.01);
+    EXPECT_NEAR(d.inverse_l2_stretch, 1.0, 0.01);
+    EXPECT_NEAR(d.angle_distortion, 1.0, 0.02);
+    EXPECT_LT(d.area_distortion, 1.05);
+    EXPECT_GE(d.symmetric_stretch, 1.0);
+  }
+}
