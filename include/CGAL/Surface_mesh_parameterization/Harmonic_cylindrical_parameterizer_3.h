@@ -99,10 +99,8 @@ public:
       [weights](const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
                 internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report&,
                 internal::Cylindrical::Phase_timer& timer) {
-        const Error_code code =
-          internal::Cylindrical::harmonic_cylindrical_map(tube, opposite, weights, map.height, map);
-        timer.end_phase("solve");
-        return code;
+        return internal::Cylindrical::harmonic_cylindrical_map(
+          tube, opposite, weights, map.height, map, [&timer](const char* phase) { timer.end_phase(phase); });
       });
   }
 

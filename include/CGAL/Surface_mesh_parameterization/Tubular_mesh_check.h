@@ -12,9 +12,6 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 
 #include <algorithm>
@@ -22,7 +19,8 @@
 #include <cmath>
 #include <sstream>
 #include <string>
-#include <unordered_map>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -46,6 +44,7 @@ enum class Tube_defect
   Boundary_too_short,          ///< a boundary loop with fewer than 3 vertices
   Not_genus_zero,              ///< Euler characteristic below 0: the tube has handles
   Degenerate_face,             ///< a face of zero area
+  Isolated_vertex,             ///< a vertex that belongs to no face
   Edge_joins_one_boundary      ///< an interior edge joins two vertices of one boundary (repairable)
 };
 
@@ -397,23 +396,43 @@ Tube_check_result check_tubular_polygon_soup(const PointRange& points, const Pol
                        std::to_string(duplicates) + " faces repeat another face's three vertices",
                        duplicates);
 
-  struct Edge_use { int forward = 0, backward = 0; };
-  std::unordered_map<unsigned long long, Edge_use> edges;
-  edges.reserve(3 * polygons.size());
-  for(const auto& polygon : polygons)
-    for(int i = 0; i < 3; ++i)
-    {
-      const unsigned long long a = polygon[i], b = polygon[(i + 1) % 3];
-      Edge_use& use = edges[(std::min(a, b) << 32) | std::max(a, b)];
-      (a < b ? use.forward : use.backward)++;
-    }
-  std::size_t non_manifold_edges = 0, misoriented = 0;
-  for(const auto& e : edges)
+  // Corners sorted by undirected edge: an edge has one corner (boundary) or two of
+  // opposite directions; anything else is non-manifold or misoriented.
+  const std::size_t nc = 3 * polygons.size();
+  struct Corner_key { std::uint64_t edge; std::uint32_t corner; };
+  std::vector<Corner_key> keys(nc);
+  auto corner_vertex = [&polygons](std::size_t c, int shift) -> std::uint64_t {
+    return polygons[c / 3][(c % 3 + shift) % 3];
+  };
+  for(std::size_t c = 0; c < nc; ++c)
   {
-    if(e.second.forward + e.second.backward > 2)
+    const std::uint64_t a = corner_vertex(c, 0), b = corner_vertex(c, 1);
+    keys[c] = {(std::min(a, b) << 32) | std::max(a, b), static_cast<std::uint32_t>(c)};
+  }
+  std::sort(keys.begin(), keys.end(), [](const Corner_key& x, const Corner_key& y) {
+    return x.edge < y.edge || (x.edge == y.edge && x.corner < y.corner);
+  });
+  std::vector<std::uint32_t> twin(nc, std::numeric_limits<std::uint32_t>::max());
+  std::size_t non_manifold_edges = 0, misoriented = 0;
+  for(std::size_t i = 0; i < nc;)
+  {
+    std::size_t j = i + 1;
+    while(j < nc && keys[j].edge == keys[i].edge)
+      ++j;
+    if(j - i > 2)
       ++non_manifold_edges;
-    else if(e.second.forward > 1 || e.second.backward > 1)
-      ++misoriented;
+    else if(j - i == 2)
+    {
+      const std::uint32_t c = keys[i].corner, d = keys[i + 1].corner;
+      if(corner_vertex(c, 0) == corner_vertex(d, 0))
+        ++misoriented;
+      else
+      {
+        twin[c] = d;
+        twin[d] = c;
+      }
+    }
+    i = j;
   }
   if(non_manifold_edges > 0)
     return make_defect(ERROR_NOT_A_TUBE, Tube_defect::Non_manifold_edge,
@@ -423,9 +442,49 @@ Tube_check_result check_tubular_polygon_soup(const PointRange& points, const Pol
     return make_defect(ERROR_NOT_A_TUBE, Tube_defect::Inconsistent_orientation,
                        std::to_string(misoriented) +
                          " edges have neighbouring faces of opposite orientation", misoriented);
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+
+  // Fans around each vertex: corner c (at vertex v, edge v -> w) continues through its
+  // twin (w -> v) to the twin face's corner at v. More than one fan is non-manifold.
+  std::vector<std::uint32_t> parent(nc);
+  for(std::size_t c = 0; c < nc; ++c)
+    parent[c] = static_cast<std::uint32_t>(c);
+  auto find = [&parent](std::uint32_t c) {
+    while(parent[c] != c)
+      c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  for(std::size_t c = 0; c < nc; ++c)
+    if(twin[c] != std::numeric_limits<std::uint32_t>::max())
+    {
+      const std::uint32_t t = twin[c];
+      const std::uint32_t next_around = 3 * (t / 3) + (t % 3 + 1) % 3;
+      parent[find(static_cast<std::uint32_t>(c))] = find(next_around);
+    }
+  std::vector<std::uint32_t> fan_of_vertex(points.size(), std::numeric_limits<std::uint32_t>::max());
+  std::size_t non_manifold_vertices = 0, isolated = 0;
+  std::vector<char> counted(points.size(), 0);
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    const std::size_t v = corner_vertex(c, 0);
+    const std::uint32_t root = find(static_cast<std::uint32_t>(c));
+    if(fan_of_vertex[v] == std::numeric_limits<std::uint32_t>::max())
+      fan_of_vertex[v] = root;
+    else if(fan_of_vertex[v] != root && !counted[v])
+    {
+      counted[v] = 1;
+      ++non_manifold_vertices;
+    }
+  }
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(fan_of_vertex[v] == std::numeric_limits<std::uint32_t>::max())
+      ++isolated;
+  if(non_manifold_vertices > 0)
     return make_defect(ERROR_NOT_A_TUBE, Tube_defect::Non_manifold_vertex,
-                       "not manifold: a vertex where the faces form more than one fan");
+                       "not manifold: " + std::to_string(non_manifold_vertices) +
+                         " vertices where the faces form more than one fan", non_manifold_vertices);
+  if(isolated > 0)
+    return make_defect(ERROR_NOT_A_TUBE, Tube_defect::Isolated_vertex,
+                       std::to_string(isolated) + " vertices belong to no face", isolated);
   return Tube_check_result();
 }
 

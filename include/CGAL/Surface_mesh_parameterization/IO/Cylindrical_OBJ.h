@@ -10,7 +10,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <limits>
+#include <charconv>
 #include <ostream>
 #include <string>
 
@@ -40,27 +40,54 @@ bool write_cylindrical_OBJ(std::ostream& os, const TriangleMesh& tm, VertexUVMap
   const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, 1.0);
   const auto& mesh = view.mesh();
 
-  os.precision(std::numeric_limits<double>::max_digits10);
-  os << "# map onto the cylinder: vt u v, u in turns (lifted per face), v in [0, h]\n";
+  // Shortest round-trip formatting (std::to_chars) into a buffer: exact and several
+  // times faster than iostream formatting on million-face meshes.
+  std::string buffer;
+  buffer.reserve(1 << 20);
+  auto flush_if_full = [&]() {
+    if(buffer.size() > (1 << 20) - 256)
+    {
+      os.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+    }
+  };
+  auto put_number = [&buffer](auto x) {
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof(digits), x).ptr;
+    buffer.append(digits, end);
+  };
+  buffer += "# map onto the cylinder: vt u v, u in turns (lifted per face), v in [0, h]\n";
   if(!material_library.empty())
-    os << "mtllib " << material_library << "\n";
+    buffer += "mtllib " + material_library + "\n";
   for(const auto& p : mesh.points)
-    os << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  {
+    buffer += "v ";
+    put_number(p[0]), buffer += ' ', put_number(p[1]), buffer += ' ', put_number(p[2]), buffer += '\n';
+    flush_if_full();
+  }
   for(int f = 0; f < mesh.number_of_faces(); ++f)
   {
     const auto lifted = internal::Cylindrical::lifted_face_u(mesh, map, f);
     for(int i = 0; i < 3; ++i)
-      os << "vt " << lifted[i] << ' ' << map.v[mesh.faces[f][i]] << '\n';
+    {
+      buffer += "vt ";
+      put_number(lifted[i]), buffer += ' ', put_number(map.v[mesh.faces[f][i]]), buffer += '\n';
+    }
+    flush_if_full();
   }
   if(!material_library.empty())
-    os << "usemtl " << material << "\n";
+    buffer += "usemtl " + material + "\n";
   for(int f = 0; f < mesh.number_of_faces(); ++f)
   {
-    os << 'f';
+    buffer += 'f';
     for(int i = 0; i < 3; ++i)
-      os << ' ' << mesh.faces[f][i] + 1 << '/' << 3 * f + i + 1;
-    os << '\n';
+    {
+      buffer += ' ', put_number(mesh.faces[f][i] + 1), buffer += '/', put_number(3 * f + i + 1);
+    }
+    buffer += '\n';
+    flush_if_full();
   }
+  os.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
   return os.good();
 }
 

@@ -307,9 +307,10 @@ inline void wrap_into_map(const Tube_mesh& mesh, const std::vector<double>& lift
 
 /// Computes the linear map of `mesh` (boundaries labelled) onto the cylinder of height
 /// `height`. Does not check the result.
-inline Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int>& opposite,
-                                           Cylindrical_weights weights, double height,
-                                           Cylindrical_map& map)
+template <class PhaseCallback>
+Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int>& opposite,
+                                    Cylindrical_weights weights, double height,
+                                    Cylindrical_map& map, PhaseCallback end_phase)
 {
   const int nv = mesh.number_of_vertices();
   const std::vector<double> w = edge_weights(mesh, weights);
@@ -320,9 +321,11 @@ inline Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vec
 
   // v: Dirichlet on both boundaries.
   const Laplacian_system interior = assemble_laplacian(mesh, w, interior_vertices(mesh));
+  end_phase("assemble");
   Sparse_cholesky interior_solver;
   if(interior.matrix.rows() > 0 && !interior_solver.factorize(interior.matrix))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  end_phase("factorize");
   map.height = height;
   map.v.assign(nv, 0.0);
   for(int i = 0; i < nv; ++i)
@@ -365,6 +368,7 @@ inline Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vec
     if(!all_solver.factorize(all.matrix) || !solve_free(mesh, all, all_solver, w, u, &jump))
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
+  end_phase("solve");
   wrap_into_map(mesh, u, form, map);
   return OK;
 }
