@@ -10,7 +10,7 @@ struct Command_line_options
 {
   std::string input;
   std::string output;            // default: <input stem>_cyl.obj beside the input
-  std::string method = "harmonic";
+  std::string method = "progressive";
   std::string weights = "mean-value";
   double height = 1.0;
   bool automatic_height = false;

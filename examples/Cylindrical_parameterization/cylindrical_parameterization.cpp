@@ -6,6 +6,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Cylindrical_OBJ.h>
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <functional>
 #include <memory>
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -40,6 +42,38 @@ halfedge_descriptor first_border_halfedge(const Mesh& mesh)
       best = h;
   return best;
 }
+
+// A progress bar on standard error, shown once a run has taken more than a second.
+class Progress_bar
+{
+public:
+  explicit Progress_bar(bool enabled) : m_enabled(enabled), m_start(std::chrono::steady_clock::now()) {}
+  ~Progress_bar()
+  {
+    if(m_shown)
+      std::cerr << "\n";
+  }
+  bool operator()(double fraction)
+  {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    if(!m_enabled || elapsed < 1.0)
+      return true;
+    const int width = 40, filled = static_cast<int>(fraction * width + 0.5);
+    const int percent = static_cast<int>(100 * fraction + 0.5);
+    if(percent == m_last_percent)
+      return true;
+    m_last_percent = percent;
+    m_shown = true;
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << percent
+              << "% " << static_cast<int>(elapsed) << " s" << std::flush;
+    return true;
+  }
+
+private:
+  bool m_enabled, m_shown = false;
+  int m_last_percent = -1;
+  std::chrono::steady_clock::time_point m_start;
+};
 
 int fail(const std::string& message)
 {
@@ -100,11 +134,23 @@ int main(int argc, char** argv)
                                                       : SMP::Cylindrical_weights::Mean_value;
   SMP::Cylindrical_parameterization_report report;
   SMP::Error_code code = SMP::OK;
+  if(options.method == "harmonic")
   {
     SMP::Harmonic_cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
       turns, SMP::parameters::cylinder_height(options.height)
                .automatic_cylinder_height(options.automatic_height)
                .cylindrical_weights(weights));
+    code = parameterizer.parameterize(mesh, bhd, uvmap);
+    report = parameterizer.report();
+  }
+  else
+  {
+    Progress_bar bar(!options.quiet);
+    SMP::Cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
+      turns, SMP::parameters::cylinder_height(options.height)
+               .automatic_cylinder_height(options.automatic_height)
+               .refresh_factor(options.refresh_factor)
+               .progress_callback(std::function<bool(double)>(std::ref(bar))));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
     report = parameterizer.report();
   }

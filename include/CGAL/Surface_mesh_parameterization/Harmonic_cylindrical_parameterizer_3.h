@@ -5,13 +5,8 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_HARMONIC_CYLINDRICAL_PARAMETERIZER_3_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
-#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_driver.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_base.h>
 
-#include <CGAL/Default.h>
-#include <CGAL/boost/graph/properties.h>
-
-#include <memory>
-#include <type_traits>
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
@@ -40,20 +35,22 @@ namespace Surface_mesh_parameterization {
 /// Named parameters: `cylinder_height`, `automatic_cylinder_height`, `cylindrical_weights`.
 template <class TriangleMesh, class HalfedgeTurnsMap = CGAL::Default>
 class Harmonic_cylindrical_parameterizer_3
+  : public internal::Cylindrical::Parameterizer_base<Harmonic_cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
+                                                      TriangleMesh, HalfedgeTurnsMap>
 {
+  using Base = internal::Cylindrical::Parameterizer_base<Harmonic_cylindrical_parameterizer_3, TriangleMesh,
+                                                         HalfedgeTurnsMap>;
+  friend Base;
+
 public:
-  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
-  using Dynamic_turns_map =
-    typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<int>>::const_type;
-  using Turns_map = typename CGAL::Default::Get<HalfedgeTurnsMap, Dynamic_turns_map>::type;
+  using typename Base::Turns_map;
 
   /// uses the mesh's own dynamic halfedge property for the turns
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Harmonic_cylindrical_parameterizer_3(const NamedParameters& np = parameters::default_values())
-    : m_height(internal::Cylindrical::height_choice(np)),
+    : Base(np),
       m_weights(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::cylindrical_weights),
-                                             Cylindrical_weights::Mean_value)),
-      m_state(std::make_shared<State>())
+                                                   Cylindrical_weights::Mean_value))
   {}
 
   /// writes the turns into `turns`
@@ -61,60 +58,19 @@ public:
   Harmonic_cylindrical_parameterizer_3(Turns_map turns, const NamedParameters& np = parameters::default_values())
     : Harmonic_cylindrical_parameterizer_3(np)
   {
-    m_state->turns.reset(new Turns_map(turns));
+    this->set_turns_map(turns);
   }
-
-  /// \brief computes the map; the signature of CGAL's parameterizers.
-  /// \param bhd a border halfedge of the boundary that maps to `v = 0`
-  /// \param uvmap receives `(u, v)` per vertex, `u` in `[0, 1)`
-  /// \param vpmap receives `true` for every vertex parameterized
-  /// \return `OK`, an input error of `check_tubular_mesh()`, `ERROR_WRONG_PARAMETER`,
-  ///         `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` or `ERROR_NO_1_TO_1_MAPPING`
-  template <class VertexUVmap, class VertexIndexMap, class VertexParameterizedMap>
-  Error_code parameterize(TriangleMesh& mesh, halfedge_descriptor bhd, VertexUVmap uvmap,
-                          VertexIndexMap /* vimap */, VertexParameterizedMap vpmap)
-  {
-    const Error_code code = parameterize(mesh, bhd, uvmap);
-    if(code == OK)
-      for(auto v : vertices(mesh))
-        put(vpmap, v, true);
-    return code;
-  }
-
-  /// \brief computes the map, without CGAL's index and "parameterized" maps.
-  template <class VertexUVmap>
-  Error_code parameterize(const TriangleMesh& mesh, halfedge_descriptor bhd, VertexUVmap uvmap)
-  {
-    if(!m_state->turns)
-    {
-      if constexpr(std::is_same<Turns_map, Dynamic_turns_map>::value)
-        m_state->turns.reset(new Turns_map(get(CGAL::dynamic_halfedge_property_t<int>(), mesh)));
-      else
-        return internal::Cylindrical::fail(m_state->report, ERROR_WRONG_PARAMETER,
-                                           "no turns map was given to the parameterizer");
-    }
-    const Cylindrical_weights weights = m_weights;
-    return internal::Cylindrical::run_parameterizer(
-      mesh, bhd, get(CGAL::vertex_point, mesh), uvmap, *m_state->turns, m_height, m_state->report,
-      [weights](const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
-                internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report&,
-                internal::Cylindrical::Phase_timer& timer) {
-        return internal::Cylindrical::harmonic_cylindrical_map(
-          tube, opposite, weights, map.height, map, [&timer](const char* phase) { timer.end_phase(phase); });
-      });
-  }
-
-  /// the turns of every halfedge written by the last successful run
-  Turns_map turns_map() const { return *m_state->turns; }
-  /// what the last run did
-  const Cylindrical_parameterization_report& report() const { return m_state->report; }
 
 private:
-  using State = internal::Cylindrical::Shared_run_state<Turns_map>;
+  Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
+                     internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report&,
+                     internal::Cylindrical::Phase_timer& timer) const
+  {
+    return internal::Cylindrical::harmonic_cylindrical_map(
+      tube, opposite, m_weights, map.height, map, [&timer](const char* phase) { timer.end_phase(phase); });
+  }
 
-  internal::Cylindrical::Height_choice m_height;
   Cylindrical_weights m_weights;
-  std::shared_ptr<State> m_state;
 };
 
 } // namespace Surface_mesh_parameterization

@@ -1,0 +1,91 @@
+// The paper's method: a progressive mesh of half-edge collapses, the base prism on the
+// cylinder, each vertex split placed in the kernel of its lifted 1-ring, and
+// symmetric-stretch optimization of the new vertex and its neighbours, with global
+// passes whenever the vertex count has grown by the refresh factor. Never folds over.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZER_3_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZER_3_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_base.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_parameterization.h>
+
+#include <functional>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+
+/// \ingroup PkgCylindricalParameterizationMethods
+///
+/// \brief maps a tube onto the cylinder of radius 1 and height `h`, minimizing the
+/// symmetric stretch, by the progressive method of \cgalCite{cylindrical-tubular}.
+///
+/// The boundary of the given border halfedge maps to `v = 0`, the other to `v = h`.
+/// Every vertex is placed and moved only inside the kernel of its lifted 1-ring, with
+/// exact orientation predicates, so no level of the progressive mesh folds over; the
+/// final map is checked by `check_cylindrical_parameterization()` before the user's maps
+/// are written.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam HalfedgeTurnsMap a `ReadWritePropertyMap`, key `halfedge_descriptor`, value
+///         `int`; by default a dynamic halfedge property of the mesh
+///
+/// Named parameters: `cylinder_height` (default 1), `automatic_cylinder_height`,
+/// `refresh_factor` (default 1.5), `max_final_sweeps` (default 10), `progress_callback`
+/// (returning false cancels with `ERROR_CANCELLED`), `verify_each_split` (tests).
+///
+/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; the turns and
+/// the report are shared by the copies that function makes.
+template <class TriangleMesh, class HalfedgeTurnsMap = CGAL::Default>
+class Cylindrical_parameterizer_3
+  : public internal::Cylindrical::Parameterizer_base<Cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
+                                                      TriangleMesh, HalfedgeTurnsMap>
+{
+  using Base = internal::Cylindrical::Parameterizer_base<Cylindrical_parameterizer_3, TriangleMesh, HalfedgeTurnsMap>;
+  friend Base;
+
+public:
+  using typename Base::Turns_map;
+
+  /// uses the mesh's own dynamic halfedge property for the turns
+  template <class NamedParameters = parameters::Default_named_parameters>
+  explicit Cylindrical_parameterizer_3(const NamedParameters& np = parameters::default_values())
+    : Base(np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    m_options.refresh_factor = choose_parameter(get_parameter(np, internal_np::refresh_factor), 1.5);
+    m_options.max_final_sweeps = choose_parameter(get_parameter(np, internal_np::max_final_sweeps), 10);
+    m_options.verify_each_split = choose_parameter(get_parameter(np, internal_np::verify_each_split), false);
+    m_options.progress = choose_parameter(get_parameter(np, internal_np::progress_callback),
+                                          std::function<bool(double)>());
+  }
+
+  /// writes the turns into `turns`
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Cylindrical_parameterizer_3(Turns_map turns, const NamedParameters& np = parameters::default_values())
+    : Cylindrical_parameterizer_3(np)
+  {
+    this->set_turns_map(turns);
+  }
+
+private:
+  Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>&,
+                     internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& report,
+                     internal::Cylindrical::Phase_timer& timer) const
+  {
+    if(!(m_options.refresh_factor > 1) || m_options.max_final_sweeps < 0)
+    {
+      report.message = "the refresh factor must be greater than 1 and the final sweeps at least 0";
+      return ERROR_WRONG_PARAMETER;
+    }
+    internal::Cylindrical::Progressive_parameterization method(tube, m_options);
+    return method.run(map, report.message, [&timer](const char* phase) { timer.end_phase(phase); });
+  }
+
+  internal::Cylindrical::Progressive_options m_options;
+};
+
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZER_3_H

@@ -1,0 +1,487 @@
+// The paper's progressive method on arrays (section 3, Algorithm 1): the base prism on
+// the cylinder, then the vertex splits in order, each new vertex placed in the kernel of
+// its lifted 1-ring and optimized with its neighbours, global passes whenever the vertex
+// count has grown by the refresh factor, and final passes until the energy settles.
+//
+// The map is kept as a wrapped u per vertex plus an integer offset per face corner: the
+// lifted u of corner c of face f is u[vertex] + offset[c]. The turns of a halfedge are
+// the difference of its corners' offsets, so every face winds 0 times by construction;
+// a vertex whose u wraps only shifts its own corners' offsets.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PROGRESSIVE_PARAMETERIZATION_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PROGRESSIVE_PARAMETERIZATION_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace internal {
+namespace Cylindrical {
+
+struct Progressive_options
+{
+  double refresh_factor = 1.5;
+  int max_final_sweeps = 10;
+  /// final sweeps stop when one improves the energy by less than this fraction
+  double final_tolerance = 1e-4;
+  /// check the whole map after every split (quadratic: for tests)
+  bool verify_each_split = false;
+  /// fraction done in [0, 1]; returning false cancels
+  std::function<bool(double)> progress;
+};
+
+struct Progressive_statistics
+{
+  double seconds_progressive_mesh = 0, seconds_splits = 0, seconds_final = 0;
+  int global_passes = 0, final_sweeps = 0;
+  bool reached_prism = false;
+  std::size_t exact_placements = 0;
+};
+
+class Progressive_parameterization
+{
+public:
+  Progressive_parameterization(const Tube_mesh& mesh, const Progressive_options& options)
+    : m_mesh(mesh), m_options(options)
+  {}
+
+  /// Fills `map` (its height set by the caller). `message` says what failed.
+  template <class PhaseCallback>
+  Error_code run(Cylindrical_map& map, std::string& message, PhaseCallback end_phase)
+  {
+    m_height = map.height;
+    const int nv = m_mesh.number_of_vertices();
+    m_u.assign(nv, 0.0);
+    m_v.assign(nv, 0.0);
+    m_offset.assign(3 * m_mesh.faces.size(), 0);
+
+    m_pm = build_progressive_mesh(m_mesh);
+    m_statistics.reached_prism = m_pm.reached_prism;
+    end_phase("progressive_mesh");
+    if(!report_progress(0.0))
+      return cancelled(message);
+
+    m_replay.reset(new Progressive_mesh_replay(m_pm));
+    Error_code code = parameterize_base(message);
+    if(code != OK)
+      return code;
+    m_area = active_surface_area();
+
+    const std::size_t splits = m_pm.splits.size();
+    std::size_t vertices_at_last_pass = m_pm.base_vertices.size();
+    for(std::size_t i = 0; i < splits; ++i)
+    {
+      const Vertex_split& s = m_replay->apply_next_split();
+      code = place_split_vertex(s, message);
+      if(code != OK)
+        return code;
+      optimize_vertex(s.removed);
+      m_replay->ordered_star(s.removed, m_star_after_split);
+      for(int n : m_star_after_split.neighbors)
+        optimize_vertex(n);
+      optimize_vertex(s.removed);
+      const std::size_t active = m_replay->number_of_active_vertices();
+      if(active > m_options.refresh_factor * vertices_at_last_pass)
+      {
+        global_pass();
+        ++m_statistics.global_passes;
+        vertices_at_last_pass = active;
+      }
+      if(m_options.verify_each_split && !verify(message))
+        return ERROR_NO_1_TO_1_MAPPING;
+      if((i & 1023) == 0 && !report_progress(0.9 * double(i) / double(splits)))
+        return cancelled(message);
+    }
+    end_phase("splits");
+
+    // Final passes until a sweep improves the energy by less than the tolerance.
+    m_area = active_surface_area();
+    double energy = total_energy();
+    for(int sweep = 0; sweep < m_options.max_final_sweeps; ++sweep)
+    {
+      const double decrease = global_pass();
+      ++m_statistics.final_sweeps;
+      if(!report_progress(0.9 + 0.1 * double(sweep + 1) / m_options.max_final_sweeps))
+        return cancelled(message);
+      if(!(decrease > m_options.final_tolerance * energy))
+        break;
+      energy -= decrease;
+    }
+    end_phase("final_passes");
+    write_map(map);
+    return OK;
+  }
+
+  const Progressive_statistics& statistics() const { return m_statistics; }
+
+private:
+  // --- the map: lifted u of a corner, and moving a vertex ---
+
+  double lifted_u(int f, int i) const { return m_u[m_replay->face(f)[i]] + m_offset[3 * f + i]; }
+
+  /// Moves `vertex` by `du` (lifted, in turns) to height `v`; its corners absorb the wrap.
+  void move_vertex(int vertex, double du, double v)
+  {
+    const double lifted = m_u[vertex] + du;
+    const double wrapped = Cylinder_domain_traits::wrap(lifted);
+    const int turns = static_cast<int>(std::lround(lifted - wrapped));
+    m_u[vertex] = wrapped;
+    m_v[vertex] = v;
+    if(turns != 0)
+      for(int f : m_replay->incident_faces(vertex))
+      {
+        const Triangle& t = m_replay->face(f);
+        m_offset[3 * f + index_of(t, vertex)] += turns;
+      }
+  }
+
+  static int index_of(const Triangle& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); }
+
+  /// The 1-ring of `vertex` lifted next to it: x in unrolled units relative to the
+  /// vertex, y = v.
+  void lift_ring(int vertex, const Vertex_star& star, Lifted_ring& ring) const
+  {
+    ring.clear();
+    ring.closed = star.closed;
+    ring.centre_3 = m_mesh.points[vertex];
+    ring.scale = m_scale;
+    const double period = Cylinder_domain_traits::unrolled_period();
+    auto add = [&](int f, int neighbour) {
+      const Triangle& t = m_replay->face(f);
+      const int i = index_of(t, vertex), j = index_of(t, neighbour);
+      const double du = (m_u[neighbour] + m_offset[3 * f + j]) - (m_u[vertex] + m_offset[3 * f + i]);
+      ring.points.push_back({period * du, m_v[neighbour]});
+      ring.points_3.push_back(m_mesh.points[neighbour]);
+    };
+    // neighbour k is corner of face k (and of face k-1); the last of a fan only of face k-1
+    for(std::size_t k = 0; k < star.faces.size(); ++k)
+      add(star.faces[k], star.neighbors[k]);
+    if(!star.closed && !star.faces.empty())
+      add(star.faces.back(), star.neighbors.back());
+  }
+
+  bool optimize_vertex(int vertex)
+  {
+    m_replay->ordered_star(vertex, m_star);
+    if(m_star.faces.empty())
+      return false;
+    lift_ring(vertex, m_star, m_ring);
+    const Vec2 start{0.0, m_v[vertex]};
+    const Local_optimization_result r = m_optimizer.optimize(m_ring, start);
+    if(!(r.energy_after < r.energy_before) || r.point == start)
+      return false;
+    m_last_decrease = r.energy_before - r.energy_after;
+    const double v = (m_mesh.boundary[vertex] == INTERIOR) ? r.point[1] : m_v[vertex];
+    move_vertex(vertex, r.point[0] / Cylinder_domain_traits::unrolled_period(), v);
+    return true;
+  }
+
+  /// One sweep over all active vertices; returns the energy decrease.
+  double global_pass()
+  {
+    m_area = active_surface_area();
+    m_scale = surface_scale(m_area, m_height);
+    double decrease = 0;
+    for(int vertex = 0; vertex < m_mesh.number_of_vertices(); ++vertex)
+      if(m_replay->is_active_vertex(vertex))
+      {
+        m_last_decrease = 0;
+        if(optimize_vertex(vertex))
+          decrease += m_last_decrease;
+      }
+    return decrease;
+  }
+
+  // --- base mesh and splits ---
+
+  Error_code parameterize_base(std::string& message)
+  {
+    if(m_pm.reached_prism && place_prism())
+      return OK;
+    return embed_base_linearly(message);
+  }
+
+  /// The paper's base: three vertices per boundary 120 degrees apart, one boundary
+  /// rotated so that three connecting edges are vertical.
+  bool place_prism()
+  {
+    // order each boundary's base vertices along its face-side halfedges
+    std::vector<int> next(m_mesh.number_of_vertices(), -1);
+    std::vector<int> connecting; // interior edges as vertex pairs (first, second boundary)
+    for(int f : m_pm.base_faces)
+    {
+      const Triangle& t = m_replay->face(f);
+      for(int i = 0; i < 3; ++i)
+      {
+        const int a = t[i], b = t[(i + 1) % 3];
+        if(m_mesh.boundary[a] == m_mesh.boundary[b])
+          next[a] = b;
+        else if(m_mesh.boundary[a] == FIRST_BOUNDARY)
+          connecting.push_back(a), connecting.push_back(b);
+      }
+    }
+    std::vector<int> first, second;
+    for(int v : m_pm.base_vertices)
+      if(m_mesh.boundary[v] == FIRST_BOUNDARY && first.empty())
+        for(int w = v; first.size() < 3; w = next[w])
+          first.push_back(w);
+    for(int v : m_pm.base_vertices)
+      if(m_mesh.boundary[v] == SECOND_BOUNDARY && second.empty())
+        for(int w = v; second.size() < 3; w = next[w])
+          second.push_back(w);
+    if(first.size() != 3 || second.size() != 3 || connecting.size() != 12)
+      return false;
+    // The first boundary grows in u along its face-side halfedges, the second decreases.
+    // Try the connecting edges as the vertical ones; keep the placement that is valid.
+    for(std::size_t e = 0; e < 6; ++e)
+    {
+      const int a = connecting[2 * e], b = connecting[2 * e + 1];
+      const int ia = static_cast<int>(std::find(first.begin(), first.end(), a) - first.begin());
+      const int ib = static_cast<int>(std::find(second.begin(), second.end(), b) - second.begin());
+      for(int i = 0; i < 3; ++i)
+      {
+        m_u[first[(ia + i) % 3]] = Cylinder_domain_traits::wrap(i / 3.0);
+        m_v[first[(ia + i) % 3]] = 0;
+        m_u[second[(ib + 3 - i) % 3]] = Cylinder_domain_traits::wrap(i / 3.0);
+        m_v[second[(ib + 3 - i) % 3]] = m_height;
+      }
+      for(int f : m_pm.base_faces)
+      {
+        const Triangle& t = m_replay->face(f);
+        m_offset[3 * f] = 0;
+        for(int i = 0; i < 2; ++i)
+          m_offset[3 * f + i + 1] =
+            m_offset[3 * f + i] + Cylinder_domain_traits::shortest_turns(m_u[t[i]], m_u[t[i + 1]]);
+      }
+      std::string ignored;
+      if(verify(ignored))
+        return true;
+    }
+    return false;
+  }
+
+  /// A base that is not the prism: the bijective linear map of the base mesh.
+  Error_code embed_base_linearly(std::string& message)
+  {
+    Tube_mesh base;
+    std::vector<int> local(m_mesh.number_of_vertices(), -1);
+    for(int v : m_pm.base_vertices)
+    {
+      local[v] = base.number_of_vertices();
+      base.points.push_back(m_mesh.points[v]);
+      base.boundary.push_back(m_mesh.boundary[v]);
+    }
+    for(int f : m_pm.base_faces)
+    {
+      const Triangle& t = m_replay->face(f);
+      base.faces.push_back({local[t[0]], local[t[1]], local[t[2]]});
+    }
+    Cylindrical_map base_map;
+    const Error_code code = harmonic_cylindrical_map(base, corner_opposites(base), Cylindrical_weights::Mean_value,
+                                                     m_height, base_map, [](const char*) {});
+    if(code != OK)
+    {
+      message = "the base mesh could not be embedded";
+      return code;
+    }
+    for(int v : m_pm.base_vertices)
+    {
+      m_u[v] = base_map.u[local[v]];
+      m_v[v] = base_map.v[local[v]];
+    }
+    for(std::size_t k = 0; k < m_pm.base_faces.size(); ++k)
+    {
+      const int f = m_pm.base_faces[k];
+      m_offset[3 * f] = 0;
+      m_offset[3 * f + 1] = base_map.turns[3 * k];
+      m_offset[3 * f + 2] = base_map.turns[3 * k] + base_map.turns[3 * k + 1];
+    }
+    if(!verify(message))
+    {
+      message = "the linear embedding of the base mesh is not valid: " + message;
+      return ERROR_NO_1_TO_1_MAPPING;
+    }
+    return OK;
+  }
+
+  /// Gives a re-created face the corner offsets of its neighbour across an edge that
+  /// already has a lifting; the vertex not on that edge is `removed` or `kept`, which
+  /// lie at the same place just after the split.
+  void lift_new_face(int f, const Vertex_split& s)
+  {
+    const Triangle& t = m_replay->face(f);
+    for(int i = 0; i < 3; ++i)
+    {
+      const int a = t[i], b = t[(i + 1) % 3], c = t[(i + 2) % 3];
+      if(c != s.removed && c != s.kept)
+        continue;
+      for(int g : m_replay->incident_faces(a))
+      {
+        if(g == f || g == s.left_face || g == s.right_face)
+          continue;
+        const Triangle& tg = m_replay->face(g);
+        const int jb = (tg[0] == b ? 0 : (tg[1] == b ? 1 : (tg[2] == b ? 2 : -1)));
+        if(jb < 0)
+          continue;
+        m_offset[3 * f + i] = m_offset[3 * g + index_of(tg, a)];
+        m_offset[3 * f + (i + 1) % 3] = m_offset[3 * g + jb];
+        const int other = (c == s.removed) ? s.kept : s.removed;
+        m_offset[3 * f + (i + 2) % 3] = m_offset[3 * f + index_of(t, other)];
+        return;
+      }
+    }
+  }
+
+  Error_code place_split_vertex(const Vertex_split& s, std::string& message)
+  {
+    // The re-inserted vertex starts where `kept` is: its corners in the changed faces
+    // kept their offsets; the two new faces take theirs from a neighbour.
+    m_u[s.removed] = m_u[s.kept];
+    m_v[s.removed] = m_v[s.kept];
+    lift_new_face(s.left_face, s);
+    if(s.right_face >= 0)
+      lift_new_face(s.right_face, s);
+    m_area += face_area(s.left_face) + (s.right_face >= 0 ? face_area(s.right_face) : 0.0);
+    m_scale = surface_scale(m_area, m_height);
+
+    m_replay->ordered_star(s.removed, m_star);
+    lift_ring(s.removed, m_star, m_ring);
+    const Kernel_placement placement = m_kernel.place(m_ring);
+    if(!placement.placed())
+    {
+      message = "vertex " + std::to_string(s.removed) + " found no position inside its 1-ring's kernel";
+      return ERROR_NO_1_TO_1_MAPPING;
+    }
+    if(placement.status == KERNEL_PLACED_EXACT)
+      ++m_statistics.exact_placements;
+    const double v = (m_mesh.boundary[s.removed] == INTERIOR) ? placement.point[1] : m_v[s.kept];
+    move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v);
+    return OK;
+  }
+
+  // --- measures and checks ---
+
+  double face_area(int f) const
+  {
+    const Triangle& t = m_replay->face(f);
+    return triangle_area_3(m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]);
+  }
+
+  double active_surface_area() const
+  {
+    double area = 0;
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+      if(m_replay->is_active_face(static_cast<int>(f)))
+        area += face_area(static_cast<int>(f));
+    return area;
+  }
+
+  double total_energy() const
+  {
+    const double scale = surface_scale(m_area, m_height);
+    const double period = Cylinder_domain_traits::unrolled_period();
+    double energy = 0;
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+    {
+      if(!m_replay->is_active_face(static_cast<int>(f)))
+        continue;
+      const Triangle& t = m_replay->face(static_cast<int>(f));
+      Vec2 p[3];
+      for(int i = 0; i < 3; ++i)
+        p[i] = {period * lifted_u(static_cast<int>(f), i), m_v[t[i]]};
+      energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
+                                         m_mesh.points[t[2]], scale);
+    }
+    return energy;
+  }
+
+  /// The current (partial) map as arrays of its active part, checked by the public checker.
+  bool verify(std::string& message) const
+  {
+    Tube_mesh active;
+    Cylindrical_map map;
+    map.height = m_height;
+    std::vector<int> local(m_mesh.number_of_vertices(), -1);
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+    {
+      if(!m_replay->is_active_face(static_cast<int>(f)))
+        continue;
+      const Triangle& t = m_replay->face(static_cast<int>(f));
+      Triangle lt;
+      for(int i = 0; i < 3; ++i)
+      {
+        if(local[t[i]] == -1)
+        {
+          local[t[i]] = active.number_of_vertices();
+          active.points.push_back(m_mesh.points[t[i]]);
+          active.boundary.push_back(m_mesh.boundary[t[i]]);
+          map.u.push_back(m_u[t[i]]);
+          map.v.push_back(m_v[t[i]]);
+        }
+        lt[i] = local[t[i]];
+      }
+      active.faces.push_back(lt);
+      for(int i = 0; i < 3; ++i)
+        map.turns.push_back(m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i]);
+    }
+    const Cylindrical_map_check check = check_map(active, map, corner_opposites(active));
+    if(!check.valid)
+      message = check.first_failure;
+    return check.valid;
+  }
+
+  void write_map(Cylindrical_map& map) const
+  {
+    map.u = m_u;
+    map.v = m_v;
+    map.turns.resize(m_offset.size());
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+      for(int i = 0; i < 3; ++i)
+        map.turns[3 * f + i] = m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i];
+  }
+
+  bool report_progress(double fraction) const
+  {
+    return !m_options.progress || m_options.progress(fraction);
+  }
+
+  static Error_code cancelled(std::string& message)
+  {
+    message = "cancelled by the progress callback";
+    return ERROR_CANCELLED;
+  }
+
+  const Tube_mesh& m_mesh;
+  Progressive_options m_options;
+  Progressive_statistics m_statistics;
+  double m_height = 1, m_area = 1, m_scale = 1, m_last_decrease = 0;
+  std::vector<double> m_u, m_v;
+  std::vector<int> m_offset;
+  Progressive_mesh m_pm;
+  std::unique_ptr<Progressive_mesh_replay> m_replay;
+  Vertex_star m_star, m_star_after_split;
+  Lifted_ring m_ring;
+  Star_kernel m_kernel;
+  Local_optimizer m_optimizer;
+};
+
+} // namespace Cylindrical
+} // namespace internal
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PROGRESSIVE_PARAMETERIZATION_H
