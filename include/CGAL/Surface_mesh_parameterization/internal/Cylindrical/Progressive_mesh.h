@@ -48,8 +48,8 @@ struct Vertex_split
 /// triple face `f` had just before it was deleted by a collapse, or its triple in the
 /// base when it survives; as the triple a deleted face has when its split re-creates it
 /// is exactly the one it had when it was deleted, a replay can start from a copy of
-/// `faces`. Memory is linear: 12 bytes per face, 24 per vertex, 4 per changed face
-/// (about 3 per split on average).
+/// `faces`. Memory is linear: 12 bytes per face, 24 per split and 4 per changed face
+/// (degree - 2 of the removed vertex: about 3.4 per split on a regular grid).
 struct Progressive_mesh
 {
   int number_of_vertices = 0;        ///< of the input mesh (ids are in [0, number_of_vertices))
