@@ -1,1 +1,17 @@
-# benchmark binaries
+# Benchmark binaries: they print numbers and assert nothing (see README.md here).
+
+# The whole command-line tool at growing sizes, linear and progressive methods.
+add_executable(cylindrical_scaling_benchmark scaling_benchmark.cpp)
+target_link_libraries(cylindrical_scaling_benchmark PRIVATE cylindrical_programs)
+target_compile_definitions(cylindrical_scaling_benchmark PRIVATE
+  CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
+add_dependencies(cylindrical_scaling_benchmark cylindrical_parameterization)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  # Point location and geometry images (README.md, "Sampling").
+  add_executable(cylindrical_sampling_benchmark sampling_benchmark.cpp)
+  target_link_libraries(cylindrical_sampling_benchmark PRIVATE cylindrical_programs benchmark::benchmark)
+else()
+  message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no microbenchmarks")
+endif()
