@@ -117,9 +117,15 @@ TEST(CylindricalParameterizer, BoundaryRowsAreExact)
       continue;
     const auto v = target(h, mesh);
     if(first_loop.count(v))
-      EXPECT_EQ(m.uv[v].y(), 0.0), ++on_first;
+    {
+      EXPECT_EQ(m.uv[v].y(), 0.0);
+      ++on_first;
+    }
     else
-      EXPECT_EQ(m.uv[v].y(), 3.0), ++on_second;
+    {
+      EXPECT_EQ(m.uv[v].y(), 3.0);
+      ++on_second;
+    }
   }
   EXPECT_GT(on_first, 2u);
   EXPECT_GT(on_second, 2u);

@@ -1,0 +1,138 @@
+// Tests of the command-line tool as a user runs it: exit status 0 with a complete OBJ on
+// a tube, status 1 and no output at all on bad input or an unwritable path, status 2 on
+// bad options.
+#include "broken_inputs.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+namespace TS = CGAL::Surface_mesh_parameterization::test_surfaces;
+using Mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+
+namespace {
+
+int run_tool(const std::string& arguments)
+{
+  const std::string command = std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " 2> tool_stderr.txt";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string read_file(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t count_lines_starting_with(const std::string& text, const std::string& prefix)
+{
+  std::size_t n = 0;
+  std::istringstream in(text);
+  for(std::string line; std::getline(in, line);)
+    if(line.compare(0, prefix.size(), prefix) == 0)
+      ++n;
+  return n;
+}
+
+std::string write_tube(SMP::Tube_shape shape, int faces, const std::string& name)
+{
+  Mesh mesh;
+  SMP::make_tube(shape, faces, mesh);
+  CGAL::IO::write_polygon_mesh(name, mesh, CGAL::parameters::stream_precision(17));
+  return name;
+}
+
+} // namespace
+
+TEST(CommandLine, MapsATubeAndWritesTheObjAndStats)
+{
+  for(const char* method : {"progressive", "harmonic"})
+  {
+    const std::string input = write_tube(SMP::Tube_shape::Knot, 1200, "cli_knot.off");
+    std::remove("cli_knot_cyl.obj");
+    ASSERT_EQ(run_tool(input + " --method " + method + " --height auto --stats-json cli_stats.json"), 0)
+      << read_file("tool_stderr.txt");
+    const std::string obj = read_file("cli_knot_cyl.obj");
+    Mesh mesh;
+    CGAL::IO::read_polygon_mesh(input, mesh);
+    EXPECT_EQ(count_lines_starting_with(obj, "v "), num_vertices(mesh));
+    EXPECT_EQ(count_lines_starting_with(obj, "vt "), 3 * num_faces(mesh));
+    EXPECT_EQ(count_lines_starting_with(obj, "f "), num_faces(mesh));
+    const std::string stats = read_file("cli_stats.json");
+    EXPECT_NE(stats.find("\"flipped_faces\": 0,"), std::string::npos) << stats;
+    EXPECT_NE(stats.find("\"height_automatic\": true"), std::string::npos);
+    EXPECT_FALSE(exists("cli_knot_cyl.obj.partial"));
+    std::remove("cli_knot_cyl.obj");
+    std::remove("cli_stats.json");
+    std::remove(input.c_str());
+  }
+}
+
+TEST(CommandLine, BadInputWritesNothing)
+{
+  const std::pair<const char*, TS::Polygon_soup> cases[] = {
+    {"cli_disk.off", TS::make_broken_disk()},
+    {"cli_torus.off", TS::make_broken_torus()},
+    {"cli_nonmanifold.off", TS::make_broken_nonmanifold_edge()},
+    {"cli_three.off", TS::make_broken_three_boundaries()},
+  };
+  for(const auto& c : cases)
+  {
+    ASSERT_TRUE(TS::write_soup_off(c.first, c.second));
+    EXPECT_EQ(run_tool(std::string(c.first) + " -o cli_out.obj --stats-json cli_out.json"), 1) << c.first;
+    EXPECT_FALSE(exists("cli_out.obj")) << c.first;
+    EXPECT_FALSE(exists("cli_out.json")) << c.first;
+    EXPECT_FALSE(read_file("tool_stderr.txt").empty());
+    std::remove(c.first);
+  }
+  { // an empty file, a truncated file and a file in no mesh format
+    std::ofstream("cli_empty.off").close();
+    std::ofstream("cli_garbage.off") << "this is not a mesh\n";
+    std::ofstream("cli_truncated.off") << "OFF\n100 50 0\n0 0 0\n1 0 0\n";
+    for(const char* file : {"cli_empty.off", "cli_garbage.off", "cli_truncated.off", "cli_missing.off"})
+    {
+      EXPECT_EQ(run_tool(std::string(file) + " -o cli_out.obj"), 1) << file;
+      EXPECT_FALSE(exists("cli_out.obj")) << file;
+      std::remove(file);
+    }
+  }
+}
+
+TEST(CommandLine, UnwritableOutputFailsCleanly)
+{
+  const std::string input = write_tube(SMP::Tube_shape::Straight, 600, "cli_straight.off");
+  EXPECT_EQ(run_tool(input + " -o /nonexistent_directory/out.obj"), 1);
+  EXPECT_NE(read_file("tool_stderr.txt").find("cannot write"), std::string::npos);
+  // an unwritable JSON path must not leave the OBJ behind either
+  std::remove("cli_ok.obj");
+  EXPECT_EQ(run_tool(input + " -o cli_ok.obj --stats-json /nonexistent_directory/s.json"), 1);
+  EXPECT_FALSE(exists("cli_ok.obj"));
+  std::remove(input.c_str());
+}
+
+TEST(CommandLine, BadOptionsExitWithStatusTwo)
+{
+  EXPECT_EQ(run_tool(""), 2);
+  EXPECT_EQ(run_tool("a.off --height -3"), 2);
+  EXPECT_EQ(run_tool("a.off --height"), 2);
+  EXPECT_EQ(run_tool("a.off --method magic"), 2);
+  EXPECT_EQ(run_tool("a.off --refresh-factor 0.5"), 2);
+  EXPECT_EQ(run_tool("a.off --no-such-option"), 2);
+  EXPECT_EQ(run_tool("--help"), 0);
+}
