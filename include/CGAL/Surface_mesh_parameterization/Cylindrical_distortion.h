@@ -101,6 +101,10 @@ inline Cylindrical_distortion measure_distortion(const Tube_mesh& mesh, const Cy
 ///
 /// \tparam VertexUVMap a `ReadablePropertyMap`, key `vertex_descriptor`, value a `Point_2`
 /// \tparam HalfedgeTurnsMap a `ReadablePropertyMap`, key `halfedge_descriptor`, value `int`
+/// \param tm the tube
+/// \param uvmap `(u, v)` of every vertex
+/// \param turns_map the turns of every halfedge
+/// \param height the height `h` of the cylinder
 /// \param np optional `vertex_point_map`
 template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap,
           class NamedParameters = parameters::Default_named_parameters>

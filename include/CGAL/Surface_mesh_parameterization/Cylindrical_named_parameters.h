@@ -27,6 +27,7 @@ enum verify_each_split_t { verify_each_split };
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// the CGAL pack this class extends; pass packs to CGAL functions as this type
   using CGAL_parameters = CGAL::Named_function_parameters<T, Tag, Base>;
   using CGAL_parameters::CGAL_parameters;
 
@@ -36,12 +37,19 @@ struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Ba
   {                                                                                         \
     return Cylindrical_named_parameters<K, internal_np::NAME##_t, CGAL_parameters>(k, *this); \
   }
+  /// adds the height `h` of the cylinder of radius 1 (`double`, default 1)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(cylinder_height)
+  /// adds whether the height comes from the conformal modulus of the tube (`bool`, default false); overrides `cylinder_height`
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(automatic_cylinder_height)
+  /// adds the edge weights of the linear map (`Cylindrical_weights`, default `Mean_value`)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(cylindrical_weights)
+  /// adds progressive method: a pass over all vertices whenever their count has grown by this factor (`double` > 1, default 1.5)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(refresh_factor)
+  /// adds progressive method: the bound on the final optimization passes (`int`, default 10)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(max_final_sweeps)
+  /// adds called with the fraction done in [0, 1]; returning false cancels with `ERROR_CANCELLED` (`std::function<bool(double)>`)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(progress_callback)
+  /// adds progressive method: check the whole map after every vertex split, for tests (`bool`, default false)
   CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(verify_each_split)
 #undef CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER
 };
@@ -66,12 +74,19 @@ namespace parameters {
   {                                                                                  \
     return Cylindrical_named_parameters<K, internal_np::NAME##_t>(k);                \
   }
+/// starts a pack with the height `h` of the cylinder of radius 1 (`double`, default 1)
 CGAL_CYLINDRICAL_ADD_STARTER(cylinder_height)
+/// starts a pack with whether the height comes from the conformal modulus of the tube (`bool`, default false); overrides `cylinder_height`
 CGAL_CYLINDRICAL_ADD_STARTER(automatic_cylinder_height)
+/// starts a pack with the edge weights of the linear map (`Cylindrical_weights`, default `Mean_value`)
 CGAL_CYLINDRICAL_ADD_STARTER(cylindrical_weights)
+/// starts a pack with progressive method: a pass over all vertices whenever their count has grown by this factor (`double` > 1, default 1.5)
 CGAL_CYLINDRICAL_ADD_STARTER(refresh_factor)
+/// starts a pack with progressive method: the bound on the final optimization passes (`int`, default 10)
 CGAL_CYLINDRICAL_ADD_STARTER(max_final_sweeps)
+/// starts a pack with called with the fraction done in [0, 1]; returning false cancels with `ERROR_CANCELLED` (`std::function<bool(double)>`)
 CGAL_CYLINDRICAL_ADD_STARTER(progress_callback)
+/// starts a pack with progressive method: check the whole map after every vertex split, for tests (`bool`, default false)
 CGAL_CYLINDRICAL_ADD_STARTER(verify_each_split)
 #undef CGAL_CYLINDRICAL_ADD_STARTER
 

@@ -23,11 +23,12 @@ namespace Surface_mesh_parameterization {
 /// The outcome of `check_cylindrical_parameterization()`.
 struct Cylindrical_map_check
 {
-  bool valid = true;
+  bool valid = true;              ///< all invariants hold
   std::string first_failure;      ///< empty when valid
   std::size_t non_positive_faces = 0; ///< faces whose lifted triangle is not strictly positive
   double total_area = 0;          ///< sum of the lifted face areas in (u, v) units; h when valid
 
+  /// same as `valid`
   explicit operator bool() const { return valid; }
 };
 
@@ -142,7 +143,11 @@ inline Cylindrical_map_check check_map(const Tube_mesh& mesh, const Cylindrical_
 ///
 /// \tparam VertexUVMap a `ReadablePropertyMap`, key `vertex_descriptor`, value a `Point_2`
 /// \tparam HalfedgeTurnsMap a `ReadablePropertyMap`, key `halfedge_descriptor`, value `int`
+/// \param tm the tube
 /// \param first_border a border halfedge of the boundary mapped to `v = 0`
+/// \param uvmap `(u, v)` of every vertex
+/// \param turns_map the turns of every halfedge
+/// \param height the height `h` of the cylinder
 /// \param np optional `vertex_point_map`
 template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap,
           class NamedParameters = parameters::Default_named_parameters>

@@ -53,9 +53,9 @@ enum class Tube_defect
 /// says which condition failed and with which numbers.
 struct Tube_check_result
 {
-  Error_code code = OK;
-  Tube_defect defect = Tube_defect::None;
-  std::string message = "valid tube";
+  Error_code code = OK;                            ///< `OK` or the error of the first failed condition
+  Tube_defect defect = Tube_defect::None;          ///< which condition failed
+  std::string message = "valid tube";              ///< the condition and its numbers, in words
   std::size_t number_of_boundaries = 0;          ///< boundary loops found (when counted)
   std::vector<std::size_t> boundary_sizes;        ///< vertices of each loop
   std::size_t number_of_components = 0;           ///< connected components (when counted)
@@ -66,6 +66,7 @@ struct Tube_check_result
   bool is_valid() const { return code == OK; }
   /// true when `repair_tubular_mesh()` makes the mesh valid
   bool is_repairable() const { return defect == Tube_defect::Edge_joins_one_boundary; }
+  /// same as `is_valid()`
   explicit operator bool() const { return is_valid(); }
 };
 
@@ -185,6 +186,7 @@ std::size_t count_non_manifold_vertices(const TriangleMesh& tm)
 /// repairable with `repair_tubular_mesh()`). The mesh is not modified.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param tm the mesh to check
 /// \param np optional `vertex_point_map` and `geom_traits`
 /// \return `OK`, or `ERROR_EMPTY_MESH`, `ERROR_NON_TRIANGULAR_MESH`, `ERROR_NOT_A_TUBE`,
 ///         `ERROR_DEGENERATE_INPUT`, `ERROR_BORDER_TOO_SHORT` or

@@ -17,6 +17,7 @@ namespace IO {
 class Atomic_output_file
 {
 public:
+  /// opens `path + ".partial"` for writing; nothing appears at `path` before `commit()`
   explicit Atomic_output_file(const std::string& path, std::ios::openmode mode = std::ios::out)
     : m_path(path), m_temporary(path + ".partial"), m_stream(m_temporary, mode | std::ios::trunc)
   {}
@@ -33,7 +34,9 @@ public:
 
   /// false when the temporary file could not be created (unwritable folder, ...)
   bool is_open() const { return m_stream.is_open(); }
+  /// the stream to write to
   std::ofstream& stream() { return m_stream; }
+  /// the final path
   const std::string& path() const { return m_path; }
 
   /// flushes, closes and renames the file into place; false on any failure

@@ -22,8 +22,14 @@ namespace IO {
 ///
 /// \brief writes `tm` with its map onto the cylinder `(uvmap, turns_map)` to `os` as OBJ.
 ///
+/// \param os the output stream
+/// \param tm the tube
+/// \param uvmap `(u, v)` of every vertex
+/// \param turns_map the turns of every halfedge
 /// \param material_library if not empty, an `mtllib` line naming it and a `usemtl`
 ///        line for `material` are written, so viewers show a texture.
+/// \param material the material name used with `material_library`
+/// \param np optional `vertex_point_map`
 /// \return `os.good()` after writing
 template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap,
           class NamedParameters = parameters::Default_named_parameters>
