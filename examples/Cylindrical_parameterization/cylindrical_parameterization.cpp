@@ -5,7 +5,6 @@
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
@@ -163,8 +162,7 @@ int main(int argc, char** argv)
   summary.height = report.height;
   summary.vertices = num_vertices(mesh);
   summary.faces = num_faces(mesh);
-  summary.distortion = SMP::measure_cylindrical_distortion(mesh, uvmap, turns, report.height);
-  summary.seconds.emplace_back("measures", seconds_since(start));
+  summary.distortion = report.distortion;
 
   if(!SMP::IO::write_cylindrical_OBJ(obj.stream(), mesh, uvmap, turns))
     return fail("writing '" + options.output + "' failed");

@@ -6,6 +6,7 @@
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
@@ -32,6 +33,7 @@ struct Cylindrical_parameterization_report
   double height = 0;
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
+  Cylindrical_distortion distortion; ///< of the map written (on success)
   std::vector<std::pair<std::string, double>> phase_seconds;
 
   double seconds(const std::string& phase) const
@@ -138,6 +140,8 @@ Error_code run_parameterizer(const TriangleMesh& tm,
     timer.end_phase("check");
     if(!check.valid)
       return fail(report, ERROR_NO_1_TO_1_MAPPING, "result: " + check.first_failure);
+    report.distortion = measure_distortion(mesh, map);
+    timer.end_phase("measures");
     write_cylindrical_map(view, map, uvmap, turns_map);
     timer.end_phase("output");
   }
