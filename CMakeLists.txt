@@ -50,9 +50,31 @@ if(NOT CYLINDRICAL_HAVE_CHOLMOD)
   message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT (CHOLMOD not found)")
 endif()
 
-# Everything the project's own programs link: the library plus the optional solver.
+# OpenImageIO encodes the PNG and OpenEXR files of the sampling outputs (the geometry
+# image itself does not use it). Debian's CMake config of OpenImageIO 2.4 names the
+# command-line tools of another package and fails without them: pkg-config comes first.
+add_library(cylindrical_image_io INTERFACE)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CYLINDRICAL_OIIO QUIET IMPORTED_TARGET OpenImageIO)
+endif()
+if(CYLINDRICAL_OIIO_FOUND)
+  target_link_libraries(cylindrical_image_io INTERFACE PkgConfig::CYLINDRICAL_OIIO)
+  message(STATUS "Image files: OpenImageIO ${CYLINDRICAL_OIIO_VERSION} (pkg-config)")
+else()
+  find_package(OpenImageIO CONFIG QUIET)
+  if(NOT OpenImageIO_FOUND)
+    message(FATAL_ERROR "OpenImageIO not found (Debian: libopenimageio-dev); run cmake/install_dependencies.sh")
+  endif()
+  target_link_libraries(cylindrical_image_io INTERFACE OpenImageIO::OpenImageIO)
+  message(STATUS "Image files: OpenImageIO ${OpenImageIO_VERSION} (CMake config)")
+endif()
+
+# Everything the project's own programs link: the library, the image library of the
+# sampling outputs and the optional solver.
 add_library(cylindrical_programs INTERFACE)
 target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization)
+target_link_libraries(cylindrical_programs INTERFACE cylindrical_image_io)
 if(CYLINDRICAL_HAVE_CHOLMOD)
   target_link_libraries(cylindrical_programs INTERFACE CGAL_Cylindrical_parameterization_cholmod)
 endif()
