@@ -30,6 +30,9 @@ target_include_directories(CGAL_Cylindrical_parameterization INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(CGAL_Cylindrical_parameterization INTERFACE cxx_std_17)
 target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+# CGAL's own planar parameterizers (mean value, ARAP: the cut-and-glue baseline) compile
+# their default Eigen solvers only with CGAL's Eigen switch, as CGAL::Eigen3_support sets it.
+target_compile_definitions(CGAL_Cylindrical_parameterization INTERFACE CGAL_EIGEN3_ENABLED)
 
 # CHOLMOD (supernodal Cholesky) makes the linear solves of large meshes several
 # times faster than Eigen's own SimplicialLDLT, which remains the fallback.
