@@ -7,11 +7,18 @@ target_compile_definitions(cylindrical_scaling_benchmark PRIVATE
   CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
 add_dependencies(cylindrical_scaling_benchmark cylindrical_parameterization)
 
+# The paper's Table 1 against the cut-and-glue baseline, every method on every mesh.
+add_executable(cylindrical_benchmark_table benchmark_table.cpp)
+target_link_libraries(cylindrical_benchmark_table PRIVATE cylindrical_programs)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   # Point location and geometry images (README.md, "Sampling").
   add_executable(cylindrical_sampling_benchmark sampling_benchmark.cpp)
   target_link_libraries(cylindrical_sampling_benchmark PRIVATE cylindrical_programs benchmark::benchmark)
+  # The hot kernels of the progressive method: local optimization, kernel clip, vertex split.
+  add_executable(cylindrical_kernel_microbenchmarks kernel_microbenchmarks.cpp)
+  target_link_libraries(cylindrical_kernel_microbenchmarks PRIVATE cylindrical_programs benchmark::benchmark)
 else()
   message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no microbenchmarks")
 endif()
