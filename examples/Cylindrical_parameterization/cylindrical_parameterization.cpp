@@ -1,6 +1,7 @@
 // The command-line tool: reads a tube, maps it onto the cylinder, writes the map as OBJ
 // (and optionally the measures as JSON). Every output appears whole or not at all.
 #include "Command_line_options.h"
+#include "Sampling_outputs.h"
 #include "Stats_json.h"
 
 #include <CGAL/Simple_cartesian.h>
@@ -88,7 +89,7 @@ int main(int argc, char** argv)
   const std::string problem = parse_command_line(argc, argv, options);
   if(options.help)
   {
-    std::cout << usage();
+    std::cout << usage() << "Sampling outputs:\n" << sampling_usage();
     return 0;
   }
   if(!problem.empty())
@@ -118,6 +119,9 @@ int main(int argc, char** argv)
   SMP::IO::Atomic_output_file obj(options.output);
   if(!obj.is_open())
     return fail("cannot write '" + options.output + "'");
+  const std::string sampling_problem = prepare_sampling_outputs(options);
+  if(!sampling_problem.empty())
+    return fail(sampling_problem);
   std::unique_ptr<SMP::IO::Atomic_output_file> json;
   if(!options.stats_json.empty())
   {
@@ -167,6 +171,11 @@ int main(int argc, char** argv)
   if(!SMP::IO::write_cylindrical_OBJ(obj.stream(), mesh, uvmap, turns))
     return fail("writing '" + options.output + "' failed");
   summary.seconds.emplace_back("write", seconds_since(start));
+  const std::string sampling_failure = write_sampling_outputs(options, mesh, uvmap, turns, report.height);
+  if(!sampling_failure.empty())
+    return fail(sampling_failure);
+  if(!options.geometry_image.empty() || !options.remesh.empty() || options.texture)
+    summary.seconds.emplace_back("sampling_outputs", seconds_since(start));
   double total = 0;
   for(const auto& s : summary.seconds)
     total += s.second;

@@ -136,3 +136,30 @@ TEST(CommandLine, BadOptionsExitWithStatusTwo)
   EXPECT_EQ(run_tool("a.off --no-such-option"), 2);
   EXPECT_EQ(run_tool("--help"), 0);
 }
+
+TEST(CommandLine, SamplingOutputs)
+{
+  const std::string input = write_tube(SMP::Tube_shape::Spring, 1500, "cli_spring.off");
+  ASSERT_EQ(run_tool(input + " -o cli_spring_cyl.obj --geometry-image 7x5 --geometry-image-output cli_gi"
+                             " --remesh cli_remesh.off --texture"), 0)
+    << read_file("tool_stderr.txt");
+  const std::string pfm = read_file("cli_gi.pfm");
+  EXPECT_EQ(pfm.compare(0, 7, "PF\n7 5\n"), 0) << "colour PFM, width Nu = 7, height Nv = 5";
+  Mesh remesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh("cli_remesh.off", remesh));
+  EXPECT_EQ(num_vertices(remesh), (7u - 1u) * 5u) << "the remesh of the 7 x 5 image, seam column joined";
+  for(const char* file : {"cli_gi_normals.png", "cli_gi_positions.png", "cli_remesh.off", "cli_spring_cyl_textured.obj",
+                          "cli_spring_cyl.mtl", "cli_spring_cyl_isolines.png"})
+  {
+    EXPECT_TRUE(exists(file)) << file;
+    std::remove(file);
+  }
+  std::remove("cli_gi.pfm");
+
+  // a bad resolution is refused before any work: nothing at all is written
+  std::remove("cli_spring_cyl.obj");
+  EXPECT_EQ(run_tool(input + " -o cli_spring_cyl.obj --geometry-image 1x0 --geometry-image-output cli_bad"), 1);
+  EXPECT_FALSE(exists("cli_spring_cyl.obj"));
+  EXPECT_FALSE(exists("cli_bad.pfm"));
+  std::remove(input.c_str());
+}
