@@ -1,6 +1,8 @@
-// Sparse Cholesky for the symmetric positive definite Laplacians of the package:
-// CHOLMOD's supernodal factorization when the build found SuiteSparse (several times
-// faster on large meshes), Eigen's SimplicialLDLT otherwise.
+// Sparse Cholesky for the symmetric positive definite matrices of the package (the
+// Laplacians of the linear map, the Newton systems of the global optimizer): CHOLMOD's
+// supernodal factorization when the build found SuiteSparse (several times faster on
+// large meshes), Eigen's SimplicialLDLT otherwise. A sequence of matrices of one pattern
+// is analyzed once (the fill-reducing ordering is the costly part) and refactorized.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 
@@ -21,15 +23,61 @@ public:
   using Matrix = Eigen::SparseMatrix<double>;
   using Vector = Eigen::VectorXd;
 
+  /// Which factorization. `Default` is the package's choice for large Laplacians. On
+  /// small systems Eigen's simplicial LLT is faster: at 16k unknowns (the global
+  /// optimizer's Newton systems) it refactorizes four times faster than CHOLMOD's
+  /// supernodal LLT, whose supernodes are too small there to pay for their dense kernels;
+  /// at 50k, 1.4 times.
+  enum Method { Default, Simplicial };
+
+  explicit Sparse_cholesky(Method method = Default) : m_method(method) {}
+
   /// Factorizes the symmetric matrix `a` (only its lower triangle is read).
   bool factorize(const Matrix& a)
   {
+    if(m_method == Simplicial)
+    {
+      m_simplicial.compute(a);
+      return m_simplicial.info() == Eigen::Success;
+    }
     m_solver.compute(a);
+    return m_solver.info() == Eigen::Success;
+  }
+
+  /// Computes the ordering and the symbolic factorization of the pattern of `a` (its
+  /// lower triangle), for `refactorize` with matrices of that pattern.
+  void analyze(const Matrix& a)
+  {
+    if(m_method == Simplicial)
+    {
+      m_simplicial.analyzePattern(a);
+      return;
+    }
+#ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
+    m_solver.cholmod().print = 0; // a matrix that is not positive definite is reported by info()
+#endif
+    m_solver.analyzePattern(a);
+  }
+
+  /// Factorizes `a` numerically. \pre `analyze` was called with a matrix of the same pattern.
+  bool refactorize(const Matrix& a)
+  {
+    if(m_method == Simplicial)
+    {
+      m_simplicial.factorize(a);
+      return m_simplicial.info() == Eigen::Success;
+    }
+    m_solver.factorize(a);
     return m_solver.info() == Eigen::Success;
   }
 
   bool solve(const Vector& b, Vector& x) const
   {
+    if(m_method == Simplicial)
+    {
+      x = m_simplicial.solve(b);
+      return m_simplicial.info() == Eigen::Success && x.allFinite();
+    }
     x = m_solver.solve(b);
     return m_solver.info() == Eigen::Success && x.allFinite();
   }
@@ -44,11 +92,13 @@ public:
   }
 
 private:
+  Method m_method;
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_solver;
 #else
   Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
 #endif
+  Eigen::SimplicialLLT<Matrix, Eigen::Lower> m_simplicial;
 };
 
 } // namespace Cylindrical
