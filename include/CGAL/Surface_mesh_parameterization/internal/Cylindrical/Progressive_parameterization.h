@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
@@ -38,6 +39,14 @@ struct Progressive_options
   int max_final_sweeps = 10;
   /// final sweeps stop when one improves the energy by less than this fraction
   double final_tolerance = 1e-4;
+  /// Newton steps at most of the global optimizer (Global_stretch_optimizer.h); 0: none.
+  /// It runs once, on the finest level of at most `global_vertex_limit` vertices: on the
+  /// final mesh, followed by one sweep instead of the final sweeps, if it is that small;
+  /// else on the level where the splits pass the limit. Sweeps alone stall on long tubes
+  /// (the smooth, long-range error), and that error is settled on a coarse level already;
+  /// on large meshes a Newton step costs more than all the rest (1M faces: 12 s, 1.6 GB).
+  int max_global_iterations = 30;
+  int global_vertex_limit = 8000;
   /// check the whole map after every split (quadratic: for tests)
   bool verify_each_split = false;
   /// fraction done in [0, 1]; returning false cancels
@@ -48,6 +57,9 @@ struct Progressive_statistics
 {
   double seconds_progressive_mesh = 0, seconds_splits = 0, seconds_final = 0;
   int global_passes = 0, final_sweeps = 0;
+  /// the global optimizer: on how many vertices, its Newton steps, energies and time
+  int global_vertices = 0, global_iterations = 0;
+  double global_energy_before = 0, global_energy_after = 0, seconds_global = 0;
   bool reached_prism = false;
   std::size_t exact_placements = 0;
 };
@@ -83,6 +95,7 @@ public:
 
     const std::size_t splits = m_pm.splits.size();
     std::size_t vertices_at_last_pass = m_pm.base_vertices.size();
+    bool optimized_globally = false;
     for(std::size_t i = 0; i < splits; ++i)
     {
       const Vertex_split& s = m_replay->apply_next_split();
@@ -101,6 +114,11 @@ public:
         ++m_statistics.global_passes;
         vertices_at_last_pass = active;
       }
+      if(!optimized_globally && active > static_cast<std::size_t>(m_options.global_vertex_limit))
+      {
+        optimize_globally();
+        optimized_globally = true;
+      }
       if(m_options.verify_each_split && !verify(message))
         return ERROR_NO_1_TO_1_MAPPING;
       if((i & 1023) == 0 && !report_progress(0.9 * double(i) / double(splits)))
@@ -108,14 +126,22 @@ public:
     }
     end_phase("splits");
 
-    // Final passes until a sweep improves the energy by less than the tolerance.
+    // Final passes: on a small mesh the global optimizer and one sweep; else (the global
+    // optimizer ran on a coarser level) sweeps until one improves the energy by less than
+    // the tolerance.
     m_area = active_surface_area();
+    int sweeps = m_options.max_final_sweeps;
+    if(!optimized_globally && m_options.max_global_iterations > 0)
+    {
+      optimize_globally();
+      sweeps = std::min(sweeps, 1);
+    }
     double energy = total_energy();
-    for(int sweep = 0; sweep < m_options.max_final_sweeps; ++sweep)
+    for(int sweep = 0; sweep < sweeps; ++sweep)
     {
       const double decrease = global_pass();
       ++m_statistics.final_sweeps;
-      if(!report_progress(0.9 + 0.1 * double(sweep + 1) / m_options.max_final_sweeps))
+      if(!report_progress(0.9 + 0.1 * double(sweep + 1) / sweeps))
         return cancelled(message);
       if(!(decrease > m_options.final_tolerance * energy))
         break;
@@ -204,6 +230,29 @@ private:
           decrease += m_last_decrease;
       }
     return decrease;
+  }
+
+  /// Newton's method on all active vertices at once (Global_stretch_optimizer.h).
+  void optimize_globally()
+  {
+    if(m_options.max_global_iterations <= 0)
+      return;
+    m_area = active_surface_area();
+    m_scale = surface_scale(m_area, m_height);
+    std::vector<int> faces;
+    faces.reserve(m_replay->number_of_active_faces());
+    for(int f = 0; f < static_cast<int>(m_mesh.faces.size()); ++f)
+      if(m_replay->is_active_face(f))
+        faces.push_back(f);
+    Global_optimizer_options options;
+    options.max_iterations = m_options.max_global_iterations;
+    const Global_optimizer_result r =
+      minimize_symmetric_stretch(m_mesh, m_replay->faces(), faces, m_scale, m_u, m_v, m_offset, options);
+    m_statistics.global_vertices = m_replay->number_of_active_vertices();
+    m_statistics.global_iterations = r.iterations;
+    m_statistics.global_energy_before = r.energy_before;
+    m_statistics.global_energy_after = r.energy_after;
+    m_statistics.seconds_global = r.seconds;
   }
 
   // --- base mesh and splits ---

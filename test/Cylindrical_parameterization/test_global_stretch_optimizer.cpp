@@ -1,0 +1,421 @@
+// Tests of the global optimizer of the symmetric stretch (Global_stretch_optimizer.h):
+// exact derivatives of the face energy, the first fold along a direction, every iterate
+// a valid map with a lower energy and bit-exact boundary rows, the isometry of the
+// straight cylinder, the coarse-level call inside the progressive method, and the
+// progressive result below the linear map's stretch on every generated tube.
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_parameterization.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iomanip>
+#include <random>
+#include <string>
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+namespace cyl = CGAL::Surface_mesh_parameterization::internal::Cylindrical;
+namespace impl = cyl::global_stretch_impl;
+using Kernel = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
+using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+/// A generated tube as arrays, ring 0 the first boundary (the generators' vertex order).
+cyl::Tube_mesh tube_arrays(SMP::Tube_shape shape, int n_around, int n_along)
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  SMP::make_tube_soup(shape, n_around, n_along, points, triangles);
+  cyl::Tube_mesh mesh;
+  mesh.points = points;
+  for(const auto& t : triangles)
+    mesh.faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+  mesh.boundary.assign(points.size(), cyl::INTERIOR);
+  for(int i = 0; i < n_around; ++i)
+  {
+    mesh.boundary[i] = cyl::FIRST_BOUNDARY;
+    mesh.boundary[i + n_around * n_along] = cyl::SECOND_BOUNDARY;
+  }
+  return mesh;
+}
+
+/// A map as the optimizer holds it: wrapped u, v, and offsets per face corner.
+struct State
+{
+  std::vector<double> u, v;
+  std::vector<int> offsets;
+};
+
+State state_of(const cyl::Tube_mesh& mesh, const cyl::Cylindrical_map& map)
+{
+  State s{map.u, map.v, std::vector<int>(3 * mesh.faces.size(), 0)};
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    s.offsets[3 * f + 1] = map.turns[3 * f];
+    s.offsets[3 * f + 2] = map.turns[3 * f] + map.turns[3 * f + 1];
+  }
+  return s;
+}
+
+cyl::Cylindrical_map map_of(const cyl::Tube_mesh& mesh, const State& s, double height)
+{
+  cyl::Cylindrical_map map;
+  map.height = height;
+  map.u = s.u;
+  map.v = s.v;
+  map.turns.resize(s.offsets.size());
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for(int i = 0; i < 3; ++i)
+      map.turns[3 * f + i] = s.offsets[3 * f + (i + 1) % 3] - s.offsets[3 * f + i];
+  return map;
+}
+
+/// Lifts each face from its first corner along the shortest helices of its edges.
+State state_of_lifted(const cyl::Tube_mesh& mesh, const std::vector<double>& lifted_u, const std::vector<double>& v)
+{
+  State s{lifted_u, v, std::vector<int>(3 * mesh.faces.size(), 0)};
+  for(double& u : s.u)
+    u = SMP::Cylinder_domain_traits::wrap(u);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for(int i = 1; i < 3; ++i)
+    {
+      const cyl::Triangle& t = mesh.faces[f];
+      s.offsets[3 * f + i] =
+        s.offsets[3 * f + i - 1] + SMP::Cylinder_domain_traits::shortest_turns(s.u[t[i - 1]], s.u[t[i]]);
+    }
+  return s;
+}
+
+std::vector<int> all_faces(const cyl::Tube_mesh& mesh)
+{
+  std::vector<int> ids(mesh.faces.size());
+  for(std::size_t f = 0; f < ids.size(); ++f)
+    ids[f] = int(f);
+  return ids;
+}
+
+void expect_valid(const cyl::Tube_mesh& mesh, const State& s, double height, const std::string& what)
+{
+  const auto check = cyl::check_map(mesh, map_of(mesh, s, height), cyl::corner_opposites(mesh));
+  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_EQ(check.non_positive_faces, 0u) << what;
+}
+
+void expect_same_boundary_rows(const cyl::Tube_mesh& mesh, const State& before, const State& after)
+{
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    if(mesh.boundary[i] != cyl::INTERIOR)
+      ASSERT_EQ(after.v[i], before.v[i]) << "boundary vertex " << i << " left its row";
+}
+
+void expect_non_increasing(const cyl::Global_optimizer_result& r, const std::string& what)
+{
+  ASSERT_FALSE(r.energies.empty()) << what;
+  EXPECT_EQ(r.energies.front(), r.energy_before) << what;
+  EXPECT_EQ(r.energies.back(), r.energy_after) << what;
+  EXPECT_EQ(r.energies.size(), std::size_t(r.iterations) + 1) << what;
+  for(std::size_t k = 1; k < r.energies.size(); ++k)
+    EXPECT_LT(r.energies[k], r.energies[k - 1]) << what << ", step " << k;
+}
+
+double mean_stretch(const cyl::Tube_mesh& mesh, const State& s, double height)
+{
+  return cyl::measure_distortion(mesh, map_of(mesh, s, height)).symmetric_stretch;
+}
+
+/// The linear map of the arrays, as a state.
+State harmonic_state(const cyl::Tube_mesh& mesh, double height)
+{
+  cyl::Cylindrical_map map;
+  EXPECT_EQ(cyl::harmonic_cylindrical_map(mesh, cyl::corner_opposites(mesh), SMP::Cylindrical_weights::Mean_value,
+                                          height, map, [](const char*) {}),
+            SMP::OK);
+  return state_of(mesh, map);
+}
+
+double scale_of(const cyl::Tube_mesh& mesh, double height)
+{
+  return cyl::surface_scale(cyl::surface_area(mesh), height);
+}
+
+} // namespace
+
+TEST(GlobalStretchOptimizer, FaceDerivativesAreExact)
+{
+  const cyl::Vec3 q0{0.1, 0.2, 0.3}, q1{1.3, 0.1, 0.5}, q2{0.4, 1.1, -0.2};
+  const double scale = 1.3;
+  impl::Face_frame frame;
+  ASSERT_TRUE(impl::face_frame(q0, q1, q2, scale, frame));
+  // edges of a distorted face (its twist eigenvalue negative: the Hessian is indefinite)
+  // and of a rotated, uniformly scaled isometric one (all eigenvalues positive)
+  const double r00 = 1 / frame.m00, r01 = -frame.m01 / (frame.m00 * frame.m11), r11 = 1 / frame.m11;
+  const double c = std::cos(0.7), s = std::sin(0.7), k = 1.2;
+  const double faces[2][4] = {{0.9, 0.3, 0.2, 1.4}, {k * c * r00, k * s * r00, k * (c * r01 - s * r11), k * (s * r01 + c * r11)}};
+  for(int which = 0; which < 2; ++which)
+  {
+    const double* e = faces[which];
+    const cyl::Vec2 p0{0.5, -0.25}, p1{0.5 + e[0], -0.25 + e[1]}, p2{0.5 + e[2], -0.25 + e[3]};
+    EXPECT_NEAR(impl::face_energy(frame, e[0], e[1], e[2], e[3]),
+                cyl::symmetric_stretch_energy(p0, p1, p2, q0, q1, q2, scale), 1e-13);
+    double g[4], h[16];
+    const double energy =
+      impl::face_energy_gradient_matrix(frame, e[0], e[1], e[2], e[3], cyl::Global_step_matrix::Projected_newton, g, h);
+    EXPECT_NEAR(energy, impl::face_energy(frame, e[0], e[1], e[2], e[3]), 1e-14);
+    Eigen::Matrix4d hessian_fd, projected;
+    const double eps = 1e-6;
+    for(int j = 0; j < 4; ++j)
+    {
+      double ep[4] = {e[0], e[1], e[2], e[3]}, em[4] = {e[0], e[1], e[2], e[3]};
+      ep[j] += eps;
+      em[j] -= eps;
+      const double fd = (impl::face_energy(frame, ep[0], ep[1], ep[2], ep[3]) -
+                         impl::face_energy(frame, em[0], em[1], em[2], em[3])) / (2 * eps);
+      EXPECT_NEAR(g[j], fd, 1e-7 * (1 + std::abs(fd))) << "gradient " << j;
+      double gp[4], gm[4], unused[16];
+      impl::face_energy_gradient_matrix(frame, ep[0], ep[1], ep[2], ep[3], cyl::Global_step_matrix::Projected_newton, gp, unused);
+      impl::face_energy_gradient_matrix(frame, em[0], em[1], em[2], em[3], cyl::Global_step_matrix::Projected_newton, gm, unused);
+      for(int i = 0; i < 4; ++i)
+      {
+        hessian_fd(i, j) = (gp[i] - gm[i]) / (2 * eps);
+        projected(i, j) = h[4 * i + j];
+      }
+    }
+    EXPECT_LT((projected - projected.transpose()).norm(), 1e-12 * projected.norm());
+    const Eigen::Vector4d exact = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(hessian_fd).eigenvalues();
+    const Eigen::Vector4d clamped = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(projected).eigenvalues();
+    if(which == 0)
+    {
+      ASSERT_LT(exact[0], -0.1) << "the test face should have an indefinite Hessian";
+      EXPECT_NEAR(clamped[0], 0.0, 1e-10 * clamped[3]) << "the negative eigenvalue is clamped to 0";
+      EXPECT_GT(clamped[1], 0.0);
+    }
+    else
+    {
+      EXPECT_GT(exact[0], 0.0);
+      EXPECT_LT((projected - hessian_fd).norm(), 1e-6 * projected.norm()) << "no clamping: the exact Hessian";
+    }
+    double gs[4], hs[16];
+    impl::face_energy_gradient_matrix(frame, e[0], e[1], e[2], e[3], cyl::Global_step_matrix::Slim, gs, hs);
+    for(int i = 0; i < 4; ++i)
+      EXPECT_EQ(gs[i], g[i]) << "SLIM's proxy has the energy's gradient";
+    Eigen::Matrix4d slim;
+    for(int i = 0; i < 16; ++i)
+      slim(i / 4, i % 4) = hs[i];
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(slim).eigenvalues()[0], 0.0);
+  }
+  // the energy is infinite on a flipped or degenerate face
+  EXPECT_TRUE(std::isinf(impl::face_energy(frame, 1, 0, 2, 0)));
+  EXPECT_TRUE(std::isinf(impl::face_energy(frame, 0, 1, 1, 0)));
+}
+
+TEST(GlobalStretchOptimizer, FirstFoldAlongTheDirection)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(impl::first_positive_root(1, 1, 0), inf);         // grows
+  EXPECT_DOUBLE_EQ(impl::first_positive_root(1, -2, 0), 0.5);  // linear
+  EXPECT_DOUBLE_EQ(impl::first_positive_root(2, -3, 1), 1.0);  // roots 1 and 2
+  EXPECT_DOUBLE_EQ(impl::first_positive_root(1, -2, 1), 1.0);  // double root
+  EXPECT_EQ(impl::first_positive_root(1, 0, 1), inf);          // no real root
+  EXPECT_DOUBLE_EQ(impl::first_positive_root(1, 0, -4), 0.5);  // roots -1/2 and 1/2
+  EXPECT_DOUBLE_EQ(impl::first_positive_root(1, -1, 1e-300), 1.0); // all but linear
+  EXPECT_EQ(impl::first_positive_root(1, 3, 2), inf);          // both roots negative
+}
+
+TEST(GlobalStretchOptimizer, StraightCylinderBecomesAnIsometry)
+{
+  // radius 1, length 4: the analytic map onto the cylinder of height h = L/R = 4 is an
+  // isometry; start from it perturbed, boundary vertices along their rows.
+  const int around = 24, along = 20;
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Straight, around, along);
+  const double height = 4;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-1, 1);
+  std::vector<double> lifted(mesh.points.size()), v(mesh.points.size());
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+  {
+    const cyl::Vec3& p = mesh.points[i];
+    lifted[i] = std::atan2(p[1], p[0]) / (2 * pi) + 0.25 * noise(random) / around;
+    v[i] = p[2];
+    if(mesh.boundary[i] == cyl::INTERIOR)
+      v[i] += 0.25 * noise(random) * height / along;
+  }
+  const State start = state_of_lifted(mesh, lifted, v);
+  expect_valid(mesh, start, height, "perturbed start");
+  ASSERT_GT(mean_stretch(mesh, start, height), 1.05) << "the perturbation should be visible";
+
+  State s = start;
+  const cyl::Global_optimizer_result r = cyl::minimize_symmetric_stretch(
+    mesh, mesh.faces, all_faces(mesh), scale_of(mesh, height), s.u, s.v, s.offsets);
+  EXPECT_FALSE(r.invalid_start);
+  EXPECT_FALSE(r.restored);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.iterations, 15);
+  expect_non_increasing(r, "straight");
+  expect_valid(mesh, s, height, "straight");
+  expect_same_boundary_rows(mesh, start, s);
+  EXPECT_NEAR(mean_stretch(mesh, s, height), 1.0, 1e-3);
+  // the energy is the area-weighted sum: its mean is the measure
+  EXPECT_NEAR(r.energy_after / (2 * pi * height), mean_stretch(mesh, s, height), 1e-12);
+}
+
+TEST(GlobalStretchOptimizer, EveryIterateIsValidAndLower)
+{
+  // One step per call, checked with the public checker after each, from the linear map
+  // of a knot (on a cylinder too short for it: a strongly distorted start) and a spring.
+  for(const auto& c : {std::make_pair(SMP::Tube_shape::Knot, 3.0), std::make_pair(SMP::Tube_shape::Spring, 0.0)})
+    for(cyl::Global_step_matrix matrix :
+        {cyl::Global_step_matrix::Projected_newton, cyl::Global_step_matrix::Slim, cyl::Global_step_matrix::Adaptive})
+    {
+      const auto resolution = SMP::tube_resolution(c.first, 2000);
+      const cyl::Tube_mesh mesh = tube_arrays(c.first, resolution.first, resolution.second);
+      const double height = c.second > 0 ? c.second : cyl::conformal_height(mesh);
+      const std::string what = std::string(SMP::tube_shape_name(c.first)) + ", matrix " + std::to_string(int(matrix));
+      const State start = harmonic_state(mesh, height);
+      State s = start;
+      cyl::Global_optimizer_options options;
+      options.matrix = matrix;
+      options.max_iterations = 1;
+      double energy = std::numeric_limits<double>::infinity();
+      int steps = 0;
+      for(int call = 0; call < 12; ++call)
+      {
+        const cyl::Global_optimizer_result r = cyl::minimize_symmetric_stretch(
+          mesh, mesh.faces, all_faces(mesh), scale_of(mesh, height), s.u, s.v, s.offsets, options);
+        ASSERT_FALSE(r.invalid_start) << what;
+        EXPECT_LE(r.energy_after, r.energy_before) << what;
+        if(call > 0)
+          EXPECT_NEAR(r.energy_before, energy, 1e-12 * energy) << what << ": the state is kept as it was left";
+        energy = r.energy_after;
+        steps += r.iterations;
+        expect_valid(mesh, s, height, what + ", call " + std::to_string(call));
+        expect_same_boundary_rows(mesh, start, s);
+        if(r.converged)
+          break;
+      }
+      EXPECT_GT(steps, 0) << what;
+      EXPECT_LT(mean_stretch(mesh, s, height), mean_stretch(mesh, start, height)) << what;
+    }
+}
+
+TEST(GlobalStretchOptimizer, InvalidStartMovesNothing)
+{
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Bent, 12, 10);
+  const double height = 3;
+  State s = harmonic_state(mesh, height);
+  // fold the faces around an interior vertex by moving it across a neighbour
+  const int vertex = 12 * 5 + 3, neighbour = 12 * 6 + 3;
+  s.v[vertex] = s.v[neighbour] + 0.5 * (height - s.v[neighbour]);
+  const State folded = s;
+  const cyl::Global_optimizer_result r = cyl::minimize_symmetric_stretch(
+    mesh, mesh.faces, all_faces(mesh), scale_of(mesh, height), s.u, s.v, s.offsets);
+  EXPECT_TRUE(r.invalid_start);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(s.u, folded.u);
+  EXPECT_EQ(s.v, folded.v);
+  EXPECT_EQ(s.offsets, folded.offsets);
+}
+
+TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
+{
+  // With a low vertex limit the optimizer runs on the active faces of an intermediate
+  // level of the progressive mesh, then the splits and sweeps go on.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const double height = cyl::conformal_height(mesh);
+  cyl::Progressive_options options;
+  options.global_vertex_limit = 300;
+  cyl::Progressive_parameterization method(mesh, options);
+  cyl::Cylindrical_map map;
+  map.height = height;
+  std::string message;
+  ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
+  const cyl::Progressive_statistics& stats = method.statistics();
+  EXPECT_EQ(stats.global_vertices, 301);
+  EXPECT_GT(stats.global_iterations, 0);
+  EXPECT_LT(stats.global_energy_after, stats.global_energy_before);
+  EXPECT_GE(stats.final_sweeps, 1);
+  const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
+  EXPECT_TRUE(check.valid) << check.first_failure;
+  const double linear = mean_stretch(mesh, harmonic_state(mesh, height), height);
+  EXPECT_LT(cyl::measure_distortion(mesh, map).symmetric_stretch, linear);
+}
+
+namespace {
+
+struct Compared
+{
+  double progressive = 0, linear = 0;
+  std::size_t flipped = 0;
+};
+
+template <class NamedParameters>
+Compared compare_with_linear(SMP::Tube_shape shape, int faces, const NamedParameters& np)
+{
+  Compared c;
+  Mesh mesh;
+  SMP::make_tube(shape, faces, mesh);
+  const auto bhd = SMP::first_boundary_halfedge(mesh);
+  const UV_map uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+  const Turns_map turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
+  SMP::Cylindrical_parameterizer_3<Mesh, Turns_map> progressive(turns, np);
+  EXPECT_EQ(progressive.parameterize(mesh, bhd, uv), SMP::OK) << progressive.report().message;
+  const double height = progressive.report().height;
+  EXPECT_TRUE(SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, height).valid);
+  const SMP::Cylindrical_distortion p = SMP::measure_cylindrical_distortion(mesh, uv, turns, height);
+  c.progressive = p.symmetric_stretch;
+  c.flipped = p.flipped_faces;
+
+  const UV_map uv_linear = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv_linear").first;
+  const Turns_map turns_linear = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns_linear", 0).first;
+  SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map> linear(turns_linear, np);
+  EXPECT_EQ(linear.parameterize(mesh, bhd, uv_linear), SMP::OK) << linear.report().message;
+  EXPECT_EQ(linear.report().height, height);
+  c.linear = SMP::measure_cylindrical_distortion(mesh, uv_linear, turns_linear, height).symmetric_stretch;
+  return c;
+}
+
+} // namespace
+
+TEST(GlobalStretchOptimizer, ProgressiveBeatsTheLinearMapOnLongTubes)
+{
+  // The tubes on which vertex sweeps alone stalled far above the linear map.
+  for(SMP::Tube_shape shape : {SMP::Tube_shape::Knot, SMP::Tube_shape::Spring})
+  {
+    const Compared c = compare_with_linear(shape, 5000, SMP::parameters::automatic_cylinder_height(true));
+    EXPECT_EQ(c.flipped, 0u);
+    EXPECT_LT(c.progressive, c.linear) << SMP::tube_shape_name(shape);
+  }
+}
+
+TEST(GlobalStretchOptimizer, ProgressiveBeatsTheLinearMapOnEveryTube)
+{
+  for(SMP::Tube_shape shape : SMP::all_tube_shapes)
+  {
+    const std::string name = SMP::tube_shape_name(shape);
+    // On the straight cylinder the linear map is the minimum itself (by symmetry, for any
+    // height): the progressive one can only match it, to the optimizer's tolerance.
+    const double slack = (shape == SMP::Tube_shape::Straight) ? 1e-9 : 0.0;
+    const Compared automatic = compare_with_linear(shape, 3000, SMP::parameters::automatic_cylinder_height(true));
+    EXPECT_EQ(automatic.flipped, 0u) << name;
+    EXPECT_LT(automatic.progressive, automatic.linear * (1 + slack))
+      << name << ", automatic height: " << std::setprecision(12) << automatic.progressive << " vs " << automatic.linear;
+    const Compared fixed = compare_with_linear(shape, 3000, SMP::parameters::cylinder_height(3.0));
+    EXPECT_EQ(fixed.flipped, 0u) << name;
+    EXPECT_LT(fixed.progressive, fixed.linear * (1 + slack))
+      << name << ", h = 3: " << std::setprecision(12) << fixed.progressive << " vs " << fixed.linear;
+  }
+}
