@@ -365,7 +365,7 @@ private:
       return result;
     t0 = Clock::now();
     // Simplicial below 10^5 unknowns: see Sparse_cholesky::Method.
-    m_solver.reset(new Sparse_cholesky(m_unknowns <= 100000 ? Sparse_cholesky::Simplicial : Sparse_cholesky::Default));
+    m_solver.reset(new Sparse_cholesky(Sparse_cholesky::method_for(m_unknowns)));
     m_solver->analyze(m_matrix);
     result.seconds_analyze = seconds_since(t0);
 

@@ -234,7 +234,7 @@ inline double conformal_height(const Tube_mesh& mesh)
 {
   const std::vector<double> w = edge_weights(mesh, Cylindrical_weights::Cotangent);
   const Laplacian_system s = assemble_laplacian(mesh, w, interior_vertices(mesh));
-  Sparse_cholesky solver;
+  Sparse_cholesky solver(Sparse_cholesky::method_for(s.matrix.rows()));
   std::vector<double> f(mesh.number_of_vertices());
   for(int i = 0; i < mesh.number_of_vertices(); ++i)
     f[i] = (mesh.boundary[i] == SECOND_BOUNDARY) ? 1.0 : 0.0;
@@ -322,7 +322,7 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
   // v: Dirichlet on both boundaries.
   const Laplacian_system interior = assemble_laplacian(mesh, w, interior_vertices(mesh));
   end_phase("assemble");
-  Sparse_cholesky interior_solver;
+  Sparse_cholesky interior_solver(Sparse_cholesky::method_for(interior.matrix.rows()));
   if(interior.matrix.rows() > 0 && !interior_solver.factorize(interior.matrix))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   end_phase("factorize");
@@ -364,7 +364,7 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
     std::vector<char> free(nv, 1);
     free[0] = 0;
     const Laplacian_system all = assemble_laplacian(mesh, w, free);
-    Sparse_cholesky all_solver;
+    Sparse_cholesky all_solver(Sparse_cholesky::method_for(all.matrix.rows()));
     if(!all_solver.factorize(all.matrix) || !solve_free(mesh, all, all_solver, w, u, &jump))
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }

@@ -32,6 +32,10 @@ public:
 
   explicit Sparse_cholesky(Method method = Default) : m_method(method) {}
 
+  /// The faster method for `unknowns` unknowns on this kind of matrix: simplicial up to
+  /// 10^5 (the harmonic map of a 50k-face tube factorizes 4 times faster so), else Default.
+  static Method method_for(Eigen::Index unknowns) { return unknowns <= 100000 ? Simplicial : Default; }
+
   /// Factorizes the symmetric matrix `a` (only its lower triangle is read).
   bool factorize(const Matrix& a)
   {
@@ -85,7 +89,7 @@ public:
   static const char* name()
   {
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
-    return "CHOLMOD supernodal LLT";
+    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLLT below";
 #else
     return "Eigen SimplicialLDLT";
 #endif
