@@ -88,6 +88,8 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
       const SMP::Cut_and_glue_stages s = SMP::cut_and_glue_cylindrical_stages(
         mesh, SMP::first_boundary_halfedge(mesh), method, SMP::parameters::cylinder_height(h));
       ASSERT_TRUE(s.planar.produced_map()) << name(shape, method) << ": " << s.planar.message;
+      if(method == Method::Mean_value_coordinates)
+        EXPECT_TRUE(s.planar.check.valid) << name(shape, method) << ": " << s.planar.check.first_failure;
       ASSERT_EQ(s.planar_corner_uv.size(), 3 * num_faces(mesh));
       std::set<int> on_cut(s.cut.begin(), s.cut.end());
       std::map<int, std::set<double>> cut_heights, cut_sides;
@@ -98,8 +100,10 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
         {
           const int vertex = tube.faces[f][i];
           const std::array<double, 2>& uv = s.planar_corner_uv[3 * f + i];
-          EXPECT_TRUE(uv[0] >= 0.0 && uv[0] <= 1.0 && uv[1] >= 0.0 && uv[1] <= h)
-            << name(shape, method) << ": corner outside the rectangle";
+          // a valid planar map (always with mean value coordinates) stays in the rectangle
+          if(s.planar.check.valid)
+            EXPECT_TRUE(uv[0] >= 0.0 && uv[0] <= 1.0 && uv[1] >= 0.0 && uv[1] <= h)
+              << name(shape, method) << ": corner outside the rectangle";
           if(label[vertex] == CI::FIRST_BOUNDARY)
             EXPECT_EQ(uv[1], 0.0) << name(shape, method) << ": first boundary vertex " << vertex;
           if(label[vertex] == CI::SECOND_BOUNDARY)
@@ -110,7 +114,7 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
             cut_heights[vertex].insert(uv[1]);
             cut_sides[vertex].insert(uv[0]);
           }
-          else
+          else if(s.planar.check.valid)
           {
             EXPECT_GT(uv[0], 0.0) << name(shape, method) << ": vertex " << vertex << " off the cut on u = 0";
             EXPECT_LT(uv[0], 1.0) << name(shape, method) << ": vertex " << vertex << " off the cut on u = 1";
@@ -158,7 +162,8 @@ TEST(CutAndGlue, GluedMapPassesTheCheckerWhenFlipFreeAndOptimizationImprovesIt)
         EXPECT_TRUE(s.optimized.check.valid) << what << ": " << s.optimized.check.first_failure;
         EXPECT_EQ(s.optimized.distortion.flipped_faces, 0u) << what;
         EXPECT_LE(s.optimized.distortion.symmetric_stretch, s.planar.distortion.symmetric_stretch) << what;
-        EXPECT_LE(s.energy_optimized, s.energy_planar) << what;
+        EXPECT_LE(s.energy_after_global, s.energy_planar) << what;
+        EXPECT_LE(s.energy_optimized, s.energy_after_global) << what;
         EXPECT_GE(s.optimization_sweeps, 1) << what;
       }
       else

@@ -1,8 +1,8 @@
 // The baseline the paper argues against, after Zöckler et al. 2000: cut the tube open
 // along a shortest path between its boundaries, map the cut disk onto a rectangle with
 // CGAL's planar parameterizers (mean value coordinates or ARAP), glue the cut, and
-// optimize the symmetric stretch on the cylinder with the progressive method's final
-// passes. A parameterizer class for the final map, and a function that returns every
+// optimize the symmetric stretch on the cylinder with the progressive method's own
+// optimizers. A parameterizer class for the final map, and a function that returns every
 // stage with its measures, so the benchmark can show where the baseline folds or loses.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_CUT_AND_GLUE_CYLINDRICAL_PARAMETERIZER_3_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CUT_AND_GLUE_CYLINDRICAL_PARAMETERIZER_3_H
@@ -25,8 +25,9 @@ namespace Surface_mesh_parameterization {
 /// with a fixed border: the first boundary on `v = 0`, the second on `v = h` (both by arc
 /// length), the two sides of the cut on `u = 0` and `u = 1`, each cut vertex at the same
 /// `v` on both (its arc length along the cut); the cut is glued, and the symmetric
-/// stretch is minimized on the cylinder by the final passes of
-/// `Cylindrical_parameterizer_3` (sweeps of the fold-free local optimizer).
+/// stretch is minimized on the cylinder by the optimizers of the final passes of
+/// `Cylindrical_parameterizer_3`, with its default options: the global fold-free Newton
+/// method on the whole mesh, then a sweep of the local optimizer over every vertex.
 ///
 /// This is the baseline of the benchmark, not a recommended method: the cut constrains
 /// the first stage, and ARAP may fold. A folded planar map cannot be optimized without

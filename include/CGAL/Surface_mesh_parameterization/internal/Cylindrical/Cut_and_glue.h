@@ -3,7 +3,8 @@
 // cut disk (a CGAL `Seam_mesh`) onto a rectangle with CGAL's own planar parameterizers,
 // the cut's two sides on u = 0 and u = 1 at matching heights, glue the seam (the same
 // positions read on the cylinder, with turns across the cut) and optimize the symmetric
-// stretch on the cylinder. Every stage is kept and measured, flips included: the
+// stretch on the cylinder with the progressive method's optimizers (global Newton, then
+// local sweeps). Every stage is kept and measured, flips included: the
 // benchmark compares each of them with the paper's method.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_CUT_AND_GLUE_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_CUT_AND_GLUE_H
@@ -18,6 +19,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_parameterization.h>
@@ -110,9 +112,11 @@ struct Cut_and_glue_stages
   std::size_t arap_flipped_before_post_processing = 0;
   bool arap_post_processed = false;
   int arap_iterations = 0;
-  int optimization_sweeps = 0;          ///< sweeps of local optimization over all vertices
+  int global_iterations = 0;            ///< Newton steps of the global optimizer in stage 2
+  int optimization_sweeps = 0;          ///< then sweeps of local optimization over all vertices
   double energy_planar = 0;             ///< symmetric stretch energy at the start of stage 2
-  double energy_optimized = 0;          ///< and at its end
+  double energy_after_global = 0;       ///< after the global optimizer
+  double energy_optimized = 0;          ///< at the end of stage 2
 
   double total_seconds() const { return seconds_cut + planar.seconds + optimized.seconds; }
 };
@@ -380,18 +384,24 @@ struct Counting_ARAP_solver
 struct Cylinder_optimization_result
 {
   bool invalid_start = false;
-  int sweeps = 0;
-  double energy_before = 0, energy_after = 0;
+  int global_iterations = 0, sweeps = 0;
+  double energy_before = 0, energy_after_global = 0, energy_after = 0;
 };
 
-/// \brief minimizes the symmetric stretch of a valid map of the whole tube by the
-/// progressive method's final passes: sweeps of `Local_optimizer` over every vertex, in
-/// index order, until a sweep improves the energy by less than `tolerance` times the
-/// energy or `max_sweeps` sweeps are done. Every move stays in the vertex's kernel, so
-/// the map never folds; boundary vertices slide along their boundary line.
+/// \brief minimizes the symmetric stretch of a valid map of the whole tube with the
+/// optimizers of the progressive method's final passes, and its options: the global
+/// fold-free Newton method (`minimize_symmetric_stretch()`, at most
+/// `options.max_global_iterations` steps, on every vertex at once) followed by one sweep
+/// of `Local_optimizer` over every vertex in index order, as the progressive method does
+/// after a global step; without the global step (`max_global_iterations == 0`), sweeps
+/// until one improves the energy by less than `final_tolerance` times the energy, at most
+/// `max_final_sweeps`. The progressive method runs its global step on a coarse level of
+/// at most `global_vertex_limit` vertices; a glued map has no coarse level, so here it
+/// runs on the whole mesh, whatever its size. Nothing ever folds; boundary vertices slide
+/// along their boundary line.
 /// \pre `map` is valid (`check_map`); otherwise nothing moves (`invalid_start`).
 inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, Cylindrical_map& map,
-                                                         int max_sweeps, double tolerance)
+                                                         const Progressive_options& options)
 {
   Cylinder_optimization_result result;
   const int nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
@@ -427,17 +437,36 @@ inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, 
     }
     return e;
   };
-  result.energy_before = result.energy_after = energy();
+  result.energy_before = result.energy_after = result.energy_after_global = energy();
   if(!std::isfinite(result.energy_before))
   {
     result.invalid_start = true;
     return result;
   }
+  int max_sweeps = options.max_final_sweeps;
+  if(options.max_global_iterations > 0)
+  {
+    std::vector<int> all_faces(nf);
+    for(int f = 0; f < nf; ++f)
+      all_faces[f] = f;
+    Global_optimizer_options global;
+    global.max_iterations = options.max_global_iterations;
+    const Global_optimizer_result g =
+      minimize_symmetric_stretch(mesh, mesh.faces, all_faces, scale, map.u, map.v, offset, global);
+    if(g.invalid_start)
+    {
+      result.invalid_start = true;
+      return result;
+    }
+    result.global_iterations = g.iterations;
+    result.energy_after_global = energy();
+    max_sweeps = std::min(max_sweeps, 1);
+  }
 
   Vertex_star star;
   Lifted_ring ring;
   Local_optimizer optimizer;
-  double e = result.energy_before;
+  double e = result.energy_after_global;
   for(int sweep = 0; sweep < max_sweeps; ++sweep)
   {
     double decrease = 0;
@@ -478,7 +507,7 @@ inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, 
     }
     ++result.sweeps;
     e -= decrease;
-    if(!(decrease > tolerance * e))
+    if(!(decrease > options.final_tolerance * e))
       break;
   }
   for(int f = 0; f < nf; ++f)
@@ -650,7 +679,9 @@ Error_code cut_and_glue(const Tube_mesh& mesh, const std::vector<int>& opposite,
         const int i = (t[0] == vertex) ? 0 : (t[1] == vertex ? 1 : 2);
         const Planar_point& p = uv[cut_vertex_slot(target(Cut_halfedge(h), tube))];
         lu[i] = p.x() / width;
-        double v = std::min(height, std::max(0.0, p.y() / k));
+        // as computed: a planar map that leaves the rectangle (ARAP can) is invalid on the
+        // cylinder too, and the checker says so
+        double v = p.y() / k;
         if(mesh.boundary[vertex] == FIRST_BOUNDARY)
           v = 0;
         else if(mesh.boundary[vertex] == SECOND_BOUNDARY)
@@ -699,12 +730,12 @@ Error_code cut_and_glue(const Tube_mesh& mesh, const std::vector<int>& opposite,
     result.optimized.map = Cylindrical_map();
     return result.optimized.code;
   }
-  const Progressive_options defaults;
-  const Cylinder_optimization_result r =
-    optimize_on_cylinder(mesh, result.optimized.map, defaults.max_final_sweeps, defaults.final_tolerance);
+  const Cylinder_optimization_result r = optimize_on_cylinder(mesh, result.optimized.map, Progressive_options());
   result.optimized.seconds = seconds_since(start);
   end_phase("optimization");
   result.optimization_sweeps = r.sweeps;
+  result.global_iterations = r.global_iterations;
+  result.energy_after_global = r.energy_after_global;
   result.energy_planar = r.energy_before;
   result.energy_optimized = r.energy_after;
   if(r.invalid_start)
@@ -714,7 +745,8 @@ Error_code cut_and_glue(const Tube_mesh& mesh, const std::vector<int>& opposite,
     return result.optimized.code;
   }
   result.optimized.code = OK;
-  result.optimized.message = std::to_string(r.sweeps) + " sweeps of local optimization";
+  result.optimized.message = std::to_string(r.global_iterations) + " global Newton steps, " +
+                             std::to_string(r.sweeps) + (r.sweeps == 1 ? " local sweep" : " local sweeps");
   measure_stage(mesh, opposite, result.optimized);
   return OK;
 }
