@@ -174,7 +174,7 @@ std::vector<Row> run_all(Input& in, bool arap)
 std::string number(double x, int precision = 4)
 {
   if(std::isnan(x))
-    return "";
+    return "nan";
   if(std::isinf(x))
     return "inf";
   char buffer[64];
@@ -233,10 +233,10 @@ void write_markdown(std::ostream& os, const std::vector<Row>& rows)
     std::string status = r.status;
     for(std::size_t at = status.find('|'); at != std::string::npos; at = status.find('|', at + 2))
       status.replace(at, 1, "\\|");
-    const bool failed = !r.valid;
-    const std::string mark = failed ? "**" : "";
+    const std::string mark = r.valid ? "" : "**";
+    const std::string flipped = (c.flipped.empty() || c.flipped == "0") ? c.flipped : "**" + c.flipped + "**";
     os << "| " << r.mesh << " | " << r.method << " | " << r.faces << " | " << number(r.height, 3) << " | "
-       << c.seconds << " | " << mark << c.flipped << mark << " | " << c.sym << " | " << c.l2 << " | " << c.linf
+       << c.seconds << " | " << flipped << " | " << c.sym << " | " << c.l2 << " | " << c.linf
        << " | " << c.area << " | " << (r.valid ? "yes" : "**no**") << " | " << mark << status << mark << " |\n";
   }
 }
