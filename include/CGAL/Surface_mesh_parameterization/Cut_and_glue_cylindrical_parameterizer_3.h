@@ -105,6 +105,7 @@ private:
 /// A stage that fails has a code other than `OK` and a message; the later stages are
 /// not run. An input that is not a tube fails in stage 1 with the input check's code.
 ///
+/// \param tm the tube
 /// \param first_border a border halfedge of the boundary mapped to `v = 0`
 /// \param method the planar parameterizer
 /// \param np optional `cylinder_height` (default 1), `automatic_cylinder_height`, `vertex_point_map`
