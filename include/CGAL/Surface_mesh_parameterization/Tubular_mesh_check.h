@@ -155,19 +155,28 @@ std::size_t count_connected_components(const TriangleMesh& tm)
 }
 
 /// Vertices where the faces form more than one fan: all halfedges pointing to such a
-/// vertex are more than those of the one fan around it. Linear time (CGAL's
-/// `is_non_manifold_vertex` is linear per vertex).
+/// vertex are more than those of the one fan around it, or, when the border links the
+/// fans into one cycle (two open fans), more than one of them is a border halfedge.
+/// Linear time (CGAL's `is_non_manifold_vertex` is linear per vertex).
 template <class TriangleMesh>
 std::size_t count_non_manifold_vertices(const TriangleMesh& tm)
 {
   auto incoming = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  auto incoming_border = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   for(auto v : vertices(tm))
+  {
     put(incoming, v, 0);
+    put(incoming_border, v, 0);
+  }
   for(auto h : halfedges(tm))
+  {
     put(incoming, target(h, tm), get(incoming, target(h, tm)) + 1);
+    if(is_border(h, tm))
+      put(incoming_border, target(h, tm), get(incoming_border, target(h, tm)) + 1);
+  }
   std::size_t count = 0;
   for(auto v : vertices(tm))
-    if(halfedges_around_target(halfedge(v, tm), tm).size() != get(incoming, v))
+    if(get(incoming_border, v) > 1 || halfedges_around_target(halfedge(v, tm), tm).size() != get(incoming, v))
       ++count;
   return count;
 }
