@@ -16,6 +16,7 @@
 #include <iostream>
 #include <functional>
 #include <memory>
+#include <new>
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -83,7 +84,7 @@ int fail(const std::string& message)
 
 } // namespace
 
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
   Command_line_options options;
   const std::string problem = parse_command_line(argc, argv, options);
@@ -191,4 +192,18 @@ int main(int argc, char** argv)
               << ", L2 stretch " << summary.distortion.l2_stretch << ", " << summary.distortion.flipped_faces
               << " flipped faces, " << total << " s\nwrote " << options.output << "\n";
   return 0;
+}
+
+// Out of memory anywhere (reading, mapping, measuring, writing) is a clean failure: the
+// outputs, not yet committed, are removed as the stack unwinds.
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch(const std::bad_alloc&)
+  {
+    return fail("out of memory");
+  }
 }

@@ -5,6 +5,8 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_ATOMIC_OUTPUT_FILE_H
 
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <string>
 
@@ -19,8 +21,13 @@ class Atomic_output_file
 public:
   /// opens `path + ".partial"` for writing; nothing appears at `path` before `commit()`
   explicit Atomic_output_file(const std::string& path, std::ios::openmode mode = std::ios::out)
-    : m_path(path), m_temporary(path + ".partial"), m_stream(m_temporary, mode | std::ios::trunc)
-  {}
+    : m_path(path), m_temporary(path + ".partial")
+  {
+    // A directory cannot be renamed over: refuse it now rather than after the work.
+    std::error_code ignored;
+    if(!std::filesystem::is_directory(path, ignored))
+      m_stream.open(m_temporary, mode | std::ios::trunc);
+  }
   Atomic_output_file(const Atomic_output_file&) = delete;
   Atomic_output_file& operator=(const Atomic_output_file&) = delete;
   ~Atomic_output_file()
@@ -32,7 +39,8 @@ public:
     }
   }
 
-  /// false when the temporary file could not be created (unwritable folder, ...)
+  /// false when the temporary file could not be created (unwritable folder, ...) or the
+  /// path is a directory
   bool is_open() const { return m_stream.is_open(); }
   /// the stream to write to
   std::ofstream& stream() { return m_stream; }
