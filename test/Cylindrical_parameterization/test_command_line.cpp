@@ -21,11 +21,17 @@ namespace SMP = CGAL::Surface_mesh_parameterization;
 namespace TS = CGAL::Surface_mesh_parameterization::test_surfaces;
 using Mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
 
+// The tool's standard error for the running test: CTest runs tests in parallel in one folder.
+inline std::string stderr_file()
+{
+  return std::string("cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_stderr.txt";
+}
+
 namespace {
 
 int run_tool(const std::string& arguments)
 {
-  const std::string command = std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " 2> tool_stderr.txt";
+  const std::string command = std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " 2> " + stderr_file();
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -67,7 +73,7 @@ TEST(CommandLine, MapsATubeAndWritesTheObjAndStats)
     const std::string input = write_tube(SMP::Tube_shape::Knot, 1200, "cli_knot.off");
     std::remove("cli_knot_cyl.obj");
     ASSERT_EQ(run_tool(input + " --method " + method + " --height auto --stats-json cli_stats.json"), 0)
-      << read_file("tool_stderr.txt");
+      << read_file(stderr_file());
     const std::string obj = read_file("cli_knot_cyl.obj");
     Mesh mesh;
     CGAL::IO::read_polygon_mesh(input, mesh);
@@ -98,7 +104,7 @@ TEST(CommandLine, BadInputWritesNothing)
     EXPECT_EQ(run_tool(std::string(c.first) + " -o cli_out.obj --stats-json cli_out.json"), 1) << c.first;
     EXPECT_FALSE(exists("cli_out.obj")) << c.first;
     EXPECT_FALSE(exists("cli_out.json")) << c.first;
-    EXPECT_FALSE(read_file("tool_stderr.txt").empty());
+    EXPECT_FALSE(read_file(stderr_file()).empty());
     std::remove(c.first);
   }
   { // an empty file, a truncated file and a file in no mesh format
@@ -118,7 +124,7 @@ TEST(CommandLine, UnwritableOutputFailsCleanly)
 {
   const std::string input = write_tube(SMP::Tube_shape::Straight, 600, "cli_straight.off");
   EXPECT_EQ(run_tool(input + " -o /nonexistent_directory/out.obj"), 1);
-  EXPECT_NE(read_file("tool_stderr.txt").find("cannot write"), std::string::npos);
+  EXPECT_NE(read_file(stderr_file()).find("cannot write"), std::string::npos);
   // an unwritable JSON path must not leave the OBJ behind either
   std::remove("cli_ok.obj");
   EXPECT_EQ(run_tool(input + " -o cli_ok.obj --stats-json /nonexistent_directory/s.json"), 1);
@@ -142,7 +148,7 @@ TEST(CommandLine, SamplingOutputs)
   const std::string input = write_tube(SMP::Tube_shape::Spring, 1500, "cli_spring.off");
   ASSERT_EQ(run_tool(input + " -o cli_spring_cyl.obj --geometry-image 7x5 --geometry-image-output cli_gi"
                              " --remesh cli_remesh.off --texture"), 0)
-    << read_file("tool_stderr.txt");
+    << read_file(stderr_file());
   const std::string pfm = read_file("cli_gi.pfm");
   EXPECT_EQ(pfm.compare(0, 7, "PF\n7 5\n"), 0) << "colour PFM, width Nu = 7, height Nv = 5";
   Mesh remesh;
