@@ -13,7 +13,9 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -37,6 +39,14 @@ namespace Cylindrical {
 
 /// Symmetric edge weights, one per corner halfedge (twins share the value), such that
 /// the energy is sum over edges of w (f_j - f_i)^2.
+///
+/// Both kinds stay exact in sign and consistent on nearly degenerate triangles (angles
+/// of 1e-8 degree and less): the mean value weights take tan(theta/2) by whichever of
+/// sin/(1 + cos) and (1 - cos)/sin does not cancel, so a corner of nearly 180 degrees
+/// gives a large positive weight, not an infinite or negative one; the cotangents of a
+/// face share one area, from the cross product of its two shortest edges, so the face's
+/// stiffness stays positive semi-definite (separate cross products per corner made the
+/// Laplacian indefinite). A cross product below its own rounding error is clamped to it.
 inline std::vector<double> edge_weights(const Tube_mesh& mesh, Cylindrical_weights kind)
 {
   auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
@@ -45,35 +55,69 @@ inline std::vector<double> edge_weights(const Tube_mesh& mesh, Cylindrical_weigh
     const double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
     return std::sqrt(x * x + y * y + z * z);
   };
+  const double eps = std::numeric_limits<double>::epsilon();
   // half-weights per corner halfedge; twins are summed by the caller's assembly
   std::vector<double> w(3 * mesh.faces.size(), 0.0);
   for(int f = 0; f < mesh.number_of_faces(); ++f)
   {
     const Triangle& t = mesh.faces[f];
+    if(kind == Cylindrical_weights::Cotangent)
+    {
+      // e[k]: the edge opposite corner k, from corner k+1 to corner k+2. The angle at k
+      // lies between -e[k+2] and e[k+1]: cot = -(e[k+1] . e[k+2]) / (2 area).
+      Vec3 e[3];
+      double length2[3];
+      for(int k = 0; k < 3; ++k)
+      {
+        e[k] = sub(mesh.points[t[(k + 2) % 3]], mesh.points[t[(k + 1) % 3]]);
+        length2[k] = dot(e[k], e[k]);
+      }
+      const int longest = (length2[0] >= length2[1] && length2[0] >= length2[2]) ? 0 : (length2[1] >= length2[2] ? 1 : 2);
+      const Vec3& u = e[(longest + 1) % 3];
+      const Vec3& v = e[(longest + 2) % 3];
+      const double twice_area = (std::max)(cross_norm(u, v), eps * std::sqrt(dot(u, u) * dot(v, v)));
+      // corner i -> i+1 is the edge opposite corner i+2
+      for(int i = 0; i < 3; ++i)
+      {
+        const int k = (i + 2) % 3;
+        w[3 * f + i] = -0.5 * dot(e[(k + 1) % 3], e[(k + 2) % 3]) / twice_area;
+      }
+      continue;
+    }
     for(int i = 0; i < 3; ++i)
     {
+      // tan(theta/2) of the angle at i, over the edge length, for both edges at i:
+      // lambda_ij + lambda_ji is symmetrized by averaging (halved once more below)
       const Vec3& pi = mesh.points[t[i]];
       const Vec3& pj = mesh.points[t[(i + 1) % 3]];
       const Vec3& pk = mesh.points[t[(i + 2) % 3]];
-      if(kind == Cylindrical_weights::Cotangent)
-      {
-        // corner i -> i+1 gets half the cotangent of the angle at k
-        const Vec3 a = sub(pi, pk), b = sub(pj, pk);
-        w[3 * f + i] = 0.5 * dot(a, b) / cross_norm(a, b);
-      }
-      else
-      {
-        // tan(theta/2) of the angle at i, over the edge length, for both edges at i:
-        // lambda_ij + lambda_ji is symmetrized by averaging (halved once more below)
-        const Vec3 a = sub(pj, pi), b = sub(pk, pi);
-        const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b));
-        const double tan_half = cross_norm(a, b) / (la * lb + dot(a, b));
-        w[3 * f + i] += 0.25 * tan_half / la;
-        w[3 * f + (i + 2) % 3] += 0.25 * tan_half / lb;
-      }
+      const Vec3 a = sub(pj, pi), b = sub(pk, pi);
+      const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), c = dot(a, b);
+      const double sine = (std::max)(cross_norm(a, b), eps * la * lb); // |a||b| sin(theta)
+      const double tan_half = (c >= 0) ? sine / (la * lb + c) : (la * lb - c) / sine;
+      w[3 * f + i] += 0.25 * tan_half / la;
+      w[3 * f + (i + 2) % 3] += 0.25 * tan_half / lb;
     }
   }
   return w;
+}
+
+/// Clamps positive weights to within `ratio` of their median, either way. Any positive
+/// weights make the Tutte-style map bijective, so this keeps the guarantee while it
+/// bounds the condition number of the system: on a nearly flattened tube the mean value
+/// weights span 10^17 and more, beyond what a double-precision factorization resolves.
+/// Ordinary meshes are far inside the bounds and keep their weights exactly.
+inline void clamp_positive_weights(std::vector<double>& w, double ratio = 1e8)
+{
+  if(w.empty())
+    return;
+  std::vector<double> sorted(w);
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  if(!(median > 0) || !std::isfinite(median))
+    return;
+  for(double& x : w)
+    x = (std::min)(median * ratio, (std::max)(median / ratio, x));
 }
 
 /// A closed one-form (one integer per corner halfedge, twins opposite) whose sum is +1
@@ -313,7 +357,9 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
                                     Cylindrical_map& map, PhaseCallback end_phase)
 {
   const int nv = mesh.number_of_vertices();
-  const std::vector<double> w = edge_weights(mesh, weights);
+  std::vector<double> w = edge_weights(mesh, weights);
+  if(weights == Cylindrical_weights::Mean_value)
+    clamp_positive_weights(w);
   const std::vector<int> form = period_one_form(mesh, opposite);
   if(form.empty())
     return ERROR_NOT_A_TUBE;
