@@ -61,7 +61,10 @@ inline Cylindrical_distortion measure_distortion(const Tube_mesh& mesh, const Cy
     const double w = m.surface_area;
     weight += w;
     l2 += w * 0.5 * (m.a + m.c);
-    const double det = m.a * m.c - m.b * m.b;
+    // G^2 g^2 = ac - b^2 = (surface area / parameter area)^2: from the areas, since the
+    // difference cancels to zero or below on a nearly degenerate surface triangle.
+    const double area_ratio = m.surface_area / m.parameter_area;
+    const double det = area_ratio * area_ratio;
     if(!(m.parameter_area > 0) || !(det > 0) || !std::isfinite(m.a + m.c))
     {
       ++d.flipped_faces;
