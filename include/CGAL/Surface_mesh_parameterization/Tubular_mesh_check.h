@@ -38,7 +38,7 @@ enum class Tube_defect
   Non_manifold_edge,           ///< an edge shared by more than two faces
   Non_manifold_vertex,         ///< a vertex whose faces form more than one fan
   Inconsistent_orientation,    ///< neighbouring faces are oriented oppositely (or non-orientable)
-  Non_finite_point,            ///< a coordinate is NaN or infinite
+  Non_finite_point,            ///< a coordinate is NaN or infinite (or beyond 1e150: its square overflows)
   Multiple_components,         ///< more than one connected component
   Wrong_boundary_count,        ///< a number of boundary loops other than two
   Boundary_too_short,          ///< a boundary loop with fewer than 3 vertices
@@ -84,16 +84,23 @@ inline Tube_check_result make_defect(Error_code code, Tube_defect defect, std::s
   return r;
 }
 
+/// The largest coordinate magnitude the package computes with: squared lengths and
+/// cross products of larger coordinates overflow a double.
+constexpr double largest_coordinate() { return 1e150; }
+
+inline bool is_finite_coordinate(double x) { return std::isfinite(x) && std::abs(x) <= largest_coordinate(); }
+
+/// finite and not too large to square (see `largest_coordinate()`)
 inline bool is_finite_point(const std::array<double, 3>& p)
 {
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  return is_finite_coordinate(p[0]) && is_finite_coordinate(p[1]) && is_finite_coordinate(p[2]);
 }
 
 template <class Point>
 bool is_finite_point(const Point& p)
 {
-  return std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y())) &&
-         std::isfinite(CGAL::to_double(p.z()));
+  return is_finite_coordinate(CGAL::to_double(p.x())) && is_finite_coordinate(CGAL::to_double(p.y())) &&
+         is_finite_coordinate(CGAL::to_double(p.z()));
 }
 
 /// The boundary loop id of every vertex (-1 off the boundary), and each loop's size.
@@ -189,10 +196,11 @@ std::size_t count_non_manifold_vertices(const TriangleMesh& tm)
 /// \brief checks that `tm` is a tube this package can parameterize, and if not, why.
 ///
 /// The conditions, in the order they are tested: at least one face; only triangles;
-/// manifold vertices; finite coordinates; one connected component; exactly two boundary
-/// loops; at least 3 vertices on each; Euler characteristic 0 (genus 0); no face of zero
-/// area; no interior edge joining two vertices of one boundary (such a mesh is
-/// repairable with `repair_tubular_mesh()`). The mesh is not modified.
+/// manifold vertices; finite coordinates (at most 1e150 in magnitude); one connected
+/// component; exactly two boundary loops; at least 3 vertices on each; Euler
+/// characteristic 0 (genus 0); no face of zero area; no interior edge joining two
+/// vertices of one boundary (such a mesh is repairable with `repair_tubular_mesh()`).
+/// The mesh is not modified.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \param tm the mesh to check
@@ -233,7 +241,8 @@ Tube_check_result check_tubular_mesh(const TriangleMesh& tm,
       ++non_finite;
   if(non_finite > 0)
     return make_defect(ERROR_DEGENERATE_INPUT, Tube_defect::Non_finite_point,
-                       std::to_string(non_finite) + " vertices have NaN or infinite coordinates",
+                       std::to_string(non_finite) +
+                         " vertices have NaN or infinite coordinates (or beyond 1e150, too large to square)",
                        non_finite);
 
   Tube_check_result counts;
@@ -387,7 +396,8 @@ Tube_check_result check_tubular_polygon_soup(const PointRange& points, const Pol
       ++non_finite;
   if(non_finite > 0)
     return make_defect(ERROR_DEGENERATE_INPUT, Tube_defect::Non_finite_point,
-                       std::to_string(non_finite) + " vertices have NaN or infinite coordinates",
+                       std::to_string(non_finite) +
+                         " vertices have NaN or infinite coordinates (or beyond 1e150, too large to square)",
                        non_finite);
 
   // Faces on the same vertex set, then directed-edge multiplicities.
