@@ -45,6 +45,12 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
 using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
 
+// Files of the running test: CTest runs tests in parallel in one folder.
+inline std::string test_file(const std::string& suffix)
+{
+  return std::string("hardening_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + suffix;
+}
+
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
@@ -54,7 +60,7 @@ constexpr double pi = 3.14159265358979323846;
 int run_tool(const std::string& arguments)
 {
   const std::string command =
-    std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " --quiet 2> hardening_stderr.txt";
+    std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " --quiet 2> " + test_file("stderr.txt");
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -189,13 +195,13 @@ SMP::Tube_check_result file_verdict(const std::string& path)
 /// their temporary files) written, and `expected` in the message.
 void expect_rejected_by_tool(const std::string& input, const std::string& expected)
 {
-  for(const std::string& f : {"hardening_out.obj", "hardening_out.json"})
+  for(const std::string& f : {test_file("out.obj"), test_file("out.json")})
     std::remove(f.c_str());
-  EXPECT_EQ(run_tool(input + " -o hardening_out.obj --stats-json hardening_out.json"), 1) << input;
-  for(const std::string& f : {"hardening_out.obj", "hardening_out.json", "hardening_out.obj.partial",
-                              "hardening_out.json.partial"})
+  EXPECT_EQ(run_tool(input + " -o " + test_file("out.obj") + " --stats-json " + test_file("out.json")), 1) << input;
+  for(const std::string& f : {test_file("out.obj"), test_file("out.json"), test_file("out.obj.partial"),
+                              test_file("out.json.partial")})
     EXPECT_FALSE(exists(f)) << input << " left " << f;
-  const std::string message = read_text("hardening_stderr.txt");
+  const std::string message = read_text(test_file("stderr.txt"));
   EXPECT_NE(message.find(expected), std::string::npos)
     << input << ": the message '" << message << "' does not say '" << expected << "'";
 }
@@ -493,7 +499,7 @@ TEST(Hardening, OutputPathsThatCannotBeWritten)
        std::string("hardening_missing_folder/out.obj")})
   {
     EXPECT_EQ(run_tool("hardening_tube.off -o " + output), 1) << output;
-    EXPECT_FALSE(read_text("hardening_stderr.txt").empty()) << output;
+    EXPECT_FALSE(read_text(test_file("stderr.txt")).empty()) << output;
     EXPECT_FALSE(exists(output + ".partial")) << output;
   }
   struct stat s;
@@ -625,8 +631,10 @@ void make_near_degenerate_tube(Mesh& mesh, bool caps, double gap)
 
 TEST(Hardening, NearDegenerateTrianglesBothMethodsPassTheChecker)
 {
+  // Below a gap of 1e-8 the caps' corners of nearly 180 degrees made the mean value
+  // weights cancel (infinite or negative) and the cotangent Laplacian indefinite.
   for(bool caps : {true, false})
-    for(double gap : {1e-4, 1e-6})
+    for(double gap : {1e-4, 1e-6, 1e-9, 1e-12})
     {
       Mesh mesh;
       make_near_degenerate_tube(mesh, caps, gap);
@@ -642,6 +650,42 @@ TEST(Hardening, NearDegenerateTrianglesBothMethodsPassTheChecker)
       expect_valid_map(mesh, map_with<Progressive>(mesh, SMP::parameters::automatic_cylinder_height(true)),
                        what + ", progressive, automatic height");
     }
+}
+
+TEST(Hardening, FlattenedTubesBothMethodsPassTheChecker)
+{
+  // Squashed along x to a double-layer strip 1e-12 thick: the mean value weights span
+  // 10^17, beyond what a factorization resolves, unless clamped (any positive weights
+  // keep the map bijective).
+  for(SMP::Tube_shape shape : {SMP::Tube_shape::Straight, SMP::Tube_shape::Knot})
+    for(double thickness : {1e-6, 1e-12})
+    {
+      Mesh mesh;
+      SMP::make_tube(shape, 1000, mesh);
+      for(auto v : vertices(mesh))
+      {
+        const Kernel::Point_3 p = mesh.point(v);
+        mesh.point(v) = Kernel::Point_3(thickness * p.x(), p.y(), p.z());
+      }
+      const std::string what = std::string(SMP::tube_shape_name(shape)) + " flattened to " + std::to_string(thickness);
+      ASSERT_TRUE(SMP::check_tubular_mesh(mesh).is_valid()) << what;
+      expect_valid_map(mesh, map_with<Harmonic>(mesh, SMP::parameters::cylinder_height(4.0)), what + ", harmonic");
+      expect_valid_map(mesh, map_with<Progressive>(mesh, SMP::parameters::cylinder_height(4.0)),
+                       what + ", progressive");
+    }
+}
+
+TEST(Hardening, CoordinatesTooLargeToSquareAreRejected)
+{
+  TS::Polygon_soup soup = small_tube();
+  soup.points[37][0] = 1e300;
+  EXPECT_EQ(api_verdict(soup).defect, SMP::Tube_defect::Non_finite_point);
+  Mesh mesh;
+  SMP::make_straight_tube(mesh, 1, 4, 16, 12);
+  mesh.point(*std::next(vertices(mesh).begin(), 37)) = Kernel::Point_3(1e300, 0, 1);
+  const Mapped m = map_with<Harmonic>(mesh, SMP::parameters::cylinder_height(4.0));
+  EXPECT_EQ(m.code, SMP::ERROR_DEGENERATE_INPUT) << m.message;
+  EXPECT_TRUE(maps_untouched(mesh, m));
 }
 
 TEST(Hardening, ManyThinRingsBothMethodsPassTheChecker)
