@@ -89,6 +89,31 @@ bool verbose()
   return on;
 }
 
+/// FUZZ_TUBE_FILE_SAVE_FAILURES=FOLDER saves each valid tube a method failed on (not a
+/// finding: a method may refuse a hostile tube, e.g. cotangent weights that fold), to
+/// study why.
+const std::uint8_t* current_data = nullptr;
+std::size_t current_size = 0;
+
+void save_failure(const char* method)
+{
+  const char* folder = std::getenv("FUZZ_TUBE_FILE_SAVE_FAILURES");
+  if(!folder)
+    return;
+  std::uint64_t hash = 1469598103934665603ull;
+  for(std::size_t i = 0; i < current_size; ++i)
+    hash = (hash ^ current_data[i]) * 1099511628211ull;
+  std::string name = std::string(folder) + "/" + method + "-" + std::to_string(hash);
+  for(char& c : name)
+    if(c == ' ' || c == '(' || c == ')')
+      c = '_';
+  if(std::FILE* f = std::fopen(name.c_str(), "wb"))
+  {
+    std::fwrite(current_data, 1, current_size, f);
+    std::fclose(f);
+  }
+}
+
 const Kernel::Point_2 sentinel_uv(-7, -7);
 constexpr int sentinel_turns = 77;
 
@@ -108,6 +133,7 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
     finding(std::string(method) + ": the report has no message");
   if(code != SMP::OK)
   {
+    save_failure(method);
     for(auto v : vertices(mesh))
       if(uv[v] != sentinel_uv)
         finding(std::string(method) + " failed (" + report.message + ") but wrote the uv map");
@@ -126,6 +152,8 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
+  current_data = data;
+  current_size = size;
   const std::string path = scratch_path(extension_for(data, size));
   {
     std::FILE* f = std::fopen(path.c_str(), "wb");
