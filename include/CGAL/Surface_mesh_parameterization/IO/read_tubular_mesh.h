@@ -31,16 +31,6 @@ struct Tubular_mesh_reading
   bool read = false;              ///< the file could be opened and parsed
 };
 
-#ifndef DOXYGEN_RUNNING
-namespace internal {
-
-inline Tube_check_result reading_failure(Error_code code, Tube_defect defect, const std::string& message)
-{
-  return Surface_mesh_parameterization::internal::Cylindrical::make_defect(code, defect, message);
-}
-
-} // namespace internal
-#endif // DOXYGEN_RUNNING
 
 /// \ingroup PkgCylindricalParameterizationIO
 ///
@@ -59,8 +49,10 @@ Tubular_mesh_reading read_tubular_mesh(const std::string& path, TriangleMesh& tm
 {
   using Point = typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
-  using internal::reading_failure;
   namespace untrusted = Surface_mesh_parameterization::internal::Cylindrical;
+  const auto reading_failure = [](Error_code code, Tube_defect defect, const std::string& message) {
+    return Surface_mesh_parameterization::internal::Cylindrical::make_defect(code, defect, message);
+  };
   Tubular_mesh_reading result;
   clear(tm);
 
