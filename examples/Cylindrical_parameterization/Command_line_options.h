@@ -37,7 +37,8 @@ inline const char* usage()
          "  --stats-json FILE          distortion measures, height, counts and phase times as JSON\n"
          "  --quiet                    no progress or summary on standard error\n"
          "  -h, --help                 this text\n"
-         "Exit status: 0 on success, 1 on bad input or failure (nothing is written), 2 on bad options.\n";
+         "Exit status: 0 on success, 1 on bad input or failure (nothing is written), 2 on bad options,\n"
+         "128 + N when interrupted by signal N (nothing is written).\n";
 }
 
 /// Parses argv; returns an empty string on success, else what is wrong.

@@ -4,6 +4,8 @@
 #include "Sampling_outputs.h"
 #include "Stats_json.h"
 
+#include <unistd.h>
+
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
@@ -13,6 +15,7 @@
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 
 #include <chrono>
+#include <csignal>
 #include <iostream>
 #include <functional>
 #include <memory>
@@ -194,10 +197,20 @@ int run(int argc, char** argv)
   return 0;
 }
 
+// Interrupted (Ctrl-C, kill): remove the outputs not yet committed and exit with 128 +
+// the signal's number, as a shell reports a signal.
+extern "C" void on_interrupt(int signal_number)
+{
+  SMP::IO::remove_uncommitted_output_files();
+  _exit(128 + signal_number);
+}
+
 // Out of memory anywhere (reading, mapping, measuring, writing) is a clean failure: the
 // outputs, not yet committed, are removed as the stack unwinds.
 int main(int argc, char** argv)
 {
+  for(int signal_number : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(signal_number, on_interrupt);
   try
   {
     return run(argc, argv);

@@ -21,10 +21,14 @@
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -513,6 +517,44 @@ TEST(Hardening, OutputPathsThatCannotBeWritten)
   ::rmdir("hardening_directory");
   std::remove("hardening_plain_file");
   std::remove("hardening_tube.off");
+}
+
+TEST(Hardening, InterruptedToolWritesNothing)
+{
+  // A tube the progressive method takes seconds on; the tool is interrupted once its
+  // outputs are open, that is in the middle of the computation.
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Spring, 150000, mesh);
+  const std::string input = test_file("spring.off"), obj = test_file("out.obj"), json = test_file("out.json");
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(input, mesh, CGAL::parameters::stream_precision(17)));
+  for(int signal_number : {SIGINT, SIGTERM})
+  {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if(child == 0)
+    {
+      std::freopen("/dev/null", "w", stderr);
+      ::execl(CYLINDRICAL_TOOL_PATH, CYLINDRICAL_TOOL_PATH, input.c_str(), "-o", obj.c_str(), "--stats-json",
+              json.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    bool opened = false;
+    for(int wait = 0; wait < 3000 && !opened; ++wait) // up to 30 s
+    {
+      opened = exists(obj + ".partial") && exists(json + ".partial");
+      if(!opened)
+        ::usleep(10000);
+    }
+    EXPECT_TRUE(opened) << "the tool never opened its outputs";
+    ::kill(child, signal_number);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "the tool died of the signal instead of handling it";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number);
+    for(const std::string& f : {obj, json, obj + ".partial", json + ".partial"})
+      EXPECT_FALSE(exists(f)) << "an interrupted run left " << f;
+  }
+  std::remove(input.c_str());
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,18 +1,71 @@
 // An output file that appears whole or not at all: written to a temporary file beside
 // the target, renamed over it on `commit()`, removed if never committed. Bad input or a
-// failure half-way never leaves a half-written result behind.
+// failure half-way never leaves a half-written result behind, and neither does an
+// interrupted program that calls `remove_uncommitted_output_files()` from its signal
+// handler.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_ATOMIC_OUTPUT_FILE_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_ATOMIC_OUTPUT_FILE_H
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <system_error>
 #include <fstream>
 #include <string>
+#include <system_error>
+
+#include <unistd.h>
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+namespace Cylindrical {
+
+/// The temporary files of the live `Atomic_output_file`s, for a signal handler: lock-free
+/// slots holding the paths' characters (owned by the objects), so that removing them is
+/// async-signal-safe. A file that finds no free slot is still removed by its destructor.
+constexpr int uncommitted_slots = 64;
+
+inline std::atomic<const char*>* uncommitted_files()
+{
+  static std::atomic<const char*> slots[uncommitted_slots] = {};
+  return slots;
+}
+
+inline int register_uncommitted(const char* path)
+{
+  for(int i = 0; i < uncommitted_slots; ++i)
+  {
+    const char* empty = nullptr;
+    if(uncommitted_files()[i].compare_exchange_strong(empty, path))
+      return i;
+  }
+  return -1;
+}
+
+inline void unregister_uncommitted(int slot)
+{
+  if(slot >= 0)
+    uncommitted_files()[slot].store(nullptr);
+}
+
+} // namespace Cylindrical
+} // namespace internal
+#endif
+
 namespace IO {
+
+/// \ingroup PkgCylindricalParameterizationIO
+/// \brief removes the temporary files of every `Atomic_output_file` not yet committed.
+/// Async-signal-safe: call it from a handler of `SIGINT` or `SIGTERM`, then `_exit()`,
+/// so that an interrupted program leaves nothing behind.
+inline void remove_uncommitted_output_files()
+{
+  for(int i = 0; i < internal::Cylindrical::uncommitted_slots; ++i)
+    if(const char* path = internal::Cylindrical::uncommitted_files()[i].load())
+      ::unlink(path);
+}
 
 /// \ingroup PkgCylindricalParameterizationIO
 /// A file written through `stream()` and published by `commit()`.
@@ -25,8 +78,10 @@ public:
   {
     // A directory cannot be renamed over: refuse it now rather than after the work.
     std::error_code ignored;
-    if(!std::filesystem::is_directory(path, ignored))
-      m_stream.open(m_temporary, mode | std::ios::trunc);
+    if(std::filesystem::is_directory(path, ignored))
+      return;
+    m_slot = internal::Cylindrical::register_uncommitted(m_temporary.c_str());
+    m_stream.open(m_temporary, mode | std::ios::trunc);
   }
   Atomic_output_file(const Atomic_output_file&) = delete;
   Atomic_output_file& operator=(const Atomic_output_file&) = delete;
@@ -37,6 +92,7 @@ public:
       m_stream.close();
       std::remove(m_temporary.c_str());
     }
+    internal::Cylindrical::unregister_uncommitted(m_slot);
   }
 
   /// false when the temporary file could not be created (unwritable folder, ...) or the
@@ -59,6 +115,8 @@ public:
       return false;
     }
     m_committed = true;
+    internal::Cylindrical::unregister_uncommitted(m_slot);
+    m_slot = -1;
     return true;
   }
 
@@ -66,6 +124,7 @@ private:
   std::string m_path, m_temporary;
   std::ofstream m_stream;
   bool m_committed = false;
+  int m_slot = -1;
 };
 
 } // namespace IO
