@@ -53,9 +53,15 @@ if(NOT CYLINDRICAL_HAVE_CHOLMOD)
   message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT (CHOLMOD not found)")
 endif()
 
-# OpenImageIO encodes the PNG and OpenEXR files of the sampling outputs (the geometry
-# image itself does not use it). Debian's CMake config of OpenImageIO 2.4 names the
-# command-line tools of another package and fails without them: pkg-config comes first.
+# libpng encodes the PNG files of the sampling outputs (the geometry image itself needs
+# no image library).
+find_package(PNG REQUIRED)
+
+# OpenImageIO: only IO/Geometry_image_EXR.h (OpenEXR) and the tests, which read the
+# written images back with it. Kept out of the programs: its hundreds of shared
+# libraries take longer to load than a 50k-face map takes to compute. Debian's CMake
+# config of OpenImageIO 2.4 names the command-line tools of another package and fails
+# without them: pkg-config comes first.
 add_library(cylindrical_image_io INTERFACE)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -63,21 +69,20 @@ if(PkgConfig_FOUND)
 endif()
 if(CYLINDRICAL_OIIO_FOUND)
   target_link_libraries(cylindrical_image_io INTERFACE PkgConfig::CYLINDRICAL_OIIO)
-  message(STATUS "Image files: OpenImageIO ${CYLINDRICAL_OIIO_VERSION} (pkg-config)")
+  message(STATUS "OpenEXR files and image tests: OpenImageIO ${CYLINDRICAL_OIIO_VERSION} (pkg-config)")
 else()
   find_package(OpenImageIO CONFIG QUIET)
   if(NOT OpenImageIO_FOUND)
     message(FATAL_ERROR "OpenImageIO not found (Debian: libopenimageio-dev); run cmake/install_dependencies.sh")
   endif()
   target_link_libraries(cylindrical_image_io INTERFACE OpenImageIO::OpenImageIO)
-  message(STATUS "Image files: OpenImageIO ${OpenImageIO_VERSION} (CMake config)")
+  message(STATUS "OpenEXR files and image tests: OpenImageIO ${OpenImageIO_VERSION} (CMake config)")
 endif()
 
-# Everything the project's own programs link: the library, the image library of the
-# sampling outputs and the optional solver.
+# Everything the project's own programs link: the library, libpng for the sampling
+# outputs and the optional solver.
 add_library(cylindrical_programs INTERFACE)
-target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization)
-target_link_libraries(cylindrical_programs INTERFACE cylindrical_image_io)
+target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization PNG::PNG)
 if(CYLINDRICAL_HAVE_CHOLMOD)
   target_link_libraries(cylindrical_programs INTERFACE CGAL_Cylindrical_parameterization_cholmod)
 endif()

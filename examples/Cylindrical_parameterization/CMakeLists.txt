@@ -5,8 +5,6 @@ target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_programs)
 add_executable(generate_tube generate_tube.cpp)
 target_link_libraries(generate_tube PRIVATE cylindrical_programs)
 
-# The sampling outputs (Sampling_outputs.h) encode PNG through OpenImageIO.
-target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_image_io)
 # The pictures of the manual's sampling section (doc/figures/).
 add_executable(sampling_pictures sampling_pictures.cpp)
 target_link_libraries(sampling_pictures PRIVATE cylindrical_programs)

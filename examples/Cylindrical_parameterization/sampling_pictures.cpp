@@ -213,8 +213,7 @@ std::vector<unsigned char> render(const Mapped& m, const SMP::IO::Iso_line_textu
 bool write_png(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb)
 {
   return write_file(path, [&](std::ostream& os) {
-    return SMP::internal::Cylindrical::write_encoded_image(os, "png", "picture.png", width, height, 3,
-                                                          OIIO::TypeDesc::UINT8, rgb.data());
+    return SMP::internal::Cylindrical::write_rgb8_png(os, width, height, rgb.data());
   });
 }
 

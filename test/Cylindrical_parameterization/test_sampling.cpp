@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_point_location.h>
 #include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Geometry_image_EXR.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Geometry_image_files.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Iso_line_texture.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Unrolled_domain_SVG.h>

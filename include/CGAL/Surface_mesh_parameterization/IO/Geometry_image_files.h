@@ -1,24 +1,22 @@
 // Files of a geometry image: the float positions as PFM (lossless; read back by any
-// PFM reader, OpenImageIO's included) or OpenEXR, the normal map and a false-colour
-// picture of the positions as PNG. PNG and EXR are encoded by OpenImageIO into memory
-// and written to a stream, so they go through IO::Atomic_output_file like every output.
+// PFM reader), the normal map and a false-colour picture of the positions as PNG
+// (libpng). Each is encoded into memory and written to a stream, so it goes through
+// IO::Atomic_output_file like every output. OpenEXR is in Geometry_image_EXR.h: it needs
+// OpenImageIO, which programs writing only these files should not have to load.
 //
-// PFM is written here, not by OpenImageIO: its PNM plugin (2.4, Debian 12) reads PFM
-// but writes float images as 8-bit PPM. PFM is a three-line text header and the raw
-// little-endian floats; the tests read every PFM we write back through OpenImageIO.
+// PFM is a three-line text header and the raw little-endian floats, written here; the
+// tests read every PFM we write back through OpenImageIO.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_GEOMETRY_IMAGE_FILES_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_GEOMETRY_IMAGE_FILES_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_geometry_image.h>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/PNG_encoder.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,26 +26,6 @@ namespace Surface_mesh_parameterization {
 #ifndef DOXYGEN_RUNNING
 namespace internal {
 namespace Cylindrical {
-
-/// Encodes `width x height` pixels of `channels` values of type `type` (rows top to
-/// bottom) in `format` ("png", "openexr") and writes the bytes to `os`.
-inline bool write_encoded_image(std::ostream& os, const char* format, const char* file_name, int width,
-                                int height, int channels, OIIO::TypeDesc type, const void* pixels)
-{
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(format);
-  if(!out || !out->supports("ioproxy"))
-    return false;
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  OIIO::ImageSpec spec(width, height, channels, type);
-  if(std::strcmp(format, "openexr") == 0)
-    spec.attribute("compression", "zip"); // lossless
-  out->set_ioproxy(&memory);
-  if(!out->open(file_name, spec) || !out->write_image(type, pixels) || !out->close())
-    return false;
-  os.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  return os.good();
-}
 
 inline unsigned char to_byte(double x)
 {
@@ -91,17 +69,6 @@ inline bool write_geometry_image_PFM(std::ostream& os, const Cylindrical_geometr
 
 /// \ingroup PkgCylindricalParameterizationIO
 ///
-/// \brief writes the positions of `image` as an OpenEXR file of 32-bit float RGB
-/// (zip, lossless), `nu x nv` pixels, shown with `v` upward: the top scanline is `v = h`.
-inline bool write_geometry_image_EXR(std::ostream& os, const Cylindrical_geometry_image& image)
-{
-  const std::vector<float> pixels = internal::Cylindrical::rows_top_down(image.positions, image.nu, image.nv, 3);
-  return internal::Cylindrical::write_encoded_image(os, "openexr", "geometry_image.exr", image.nu, image.nv, 3,
-                                       OIIO::TypeDesc::FLOAT, pixels.data());
-}
-
-/// \ingroup PkgCylindricalParameterizationIO
-///
 /// \brief writes a normal map (from `geometry_image_normals()`) as an 8-bit RGB PNG of
 /// `nu x nv` pixels, colour `(n + 1) / 2`, shown with `v` upward (top row `v = h`).
 inline bool write_normal_map_PNG(std::ostream& os, const Cylindrical_geometry_image& image,
@@ -111,8 +78,7 @@ inline bool write_normal_map_PNG(std::ostream& os, const Cylindrical_geometry_im
   for(std::size_t k = 0; k < normals.size(); ++k)
     rgb[k] = internal::Cylindrical::to_byte(0.5 * (normals[k] + 1.0));
   rgb = internal::Cylindrical::rows_top_down(rgb, image.nu, image.nv, 3);
-  return internal::Cylindrical::write_encoded_image(os, "png", "normals.png", image.nu, image.nv, 3, OIIO::TypeDesc::UINT8,
-                                       rgb.data());
+  return internal::Cylindrical::write_rgb8_png(os, image.nu, image.nv, rgb.data());
 }
 
 /// \ingroup PkgCylindricalParameterizationIO
@@ -134,8 +100,7 @@ inline bool write_geometry_image_PNG(std::ostream& os, const Cylindrical_geometr
     rgb[k] = internal::Cylindrical::to_byte(extent > 0 ? (image.positions[k] - low[k % 3]) / extent : 0.5);
   }
   rgb = internal::Cylindrical::rows_top_down(rgb, image.nu, image.nv, 3);
-  return internal::Cylindrical::write_encoded_image(os, "png", "positions.png", image.nu, image.nv, 3, OIIO::TypeDesc::UINT8,
-                                       rgb.data());
+  return internal::Cylindrical::write_rgb8_png(os, image.nu, image.nv, rgb.data());
 }
 
 } // namespace IO

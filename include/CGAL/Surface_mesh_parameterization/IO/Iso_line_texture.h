@@ -106,8 +106,8 @@ inline Iso_line_texture make_iso_line_texture(double cylinder_height,
 /// \brief writes `texture` as an 8-bit RGB PNG.
 inline bool write_iso_line_texture_PNG(std::ostream& os, const Iso_line_texture& texture)
 {
-  return Surface_mesh_parameterization::internal::Cylindrical::write_encoded_image(os, "png", "isolines.png", texture.width, texture.height, 3,
-                                       OIIO::TypeDesc::UINT8, texture.rgb.data());
+  return Surface_mesh_parameterization::internal::Cylindrical::write_rgb8_png(os, texture.width, texture.height,
+                                                                            texture.rgb.data());
 }
 
 /// \ingroup PkgCylindricalParameterizationIO
