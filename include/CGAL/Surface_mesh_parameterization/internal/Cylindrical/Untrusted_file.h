@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -293,6 +294,11 @@ Off_reading read_ascii_off(const std::string& path, std::size_t bytes, PointRang
       ++p;
     if(token == p || p - token > 64)
       return false;
+    // std::from_chars is several times faster than strtod; tokens it does not take
+    // whole (a leading '+', hexadecimal) go to strtod, which reads what CGAL reads.
+    const std::from_chars_result fast = std::from_chars(token, p, x);
+    if(fast.ec == std::errc() && fast.ptr == p)
+      return true;
     char word[72];
     std::memcpy(word, token, std::size_t(p - token));
     word[p - token] = '\0';
