@@ -2,6 +2,7 @@
 #ifndef CYLINDRICAL_PARAMETERIZATION_COMMAND_LINE_OPTIONS_H
 #define CYLINDRICAL_PARAMETERIZATION_COMMAND_LINE_OPTIONS_H
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct Command_line_options
   std::string geometry_image_output;
   std::string remesh;
   bool texture = false;
+  int threads = 0;               // of the solver's dense kernels; 0: the idle cores
   bool quiet = false;
   bool help = false;
 };
@@ -35,6 +37,7 @@ inline const char* usage()
          "  --height H|auto            cylinder height for radius 1, or the conformal modulus (default 1)\n"
          "  --refresh-factor F         progressive: global pass when the vertex count grows by F (1.5)\n"
          "  --stats-json FILE          distortion measures, height, counts and phase times as JSON\n"
+         "  --threads N                threads of the linear solver's dense kernels (default: the idle cores)\n"
          "  --quiet                    no progress or summary on standard error\n"
          "  -h, --help                 this text\n"
          "Exit status: 0 on success, 1 on bad input or failure (nothing is written), 2 on bad options,\n"
@@ -95,6 +98,14 @@ inline std::string parse_command_line(int argc, char** argv, Command_line_option
       if(!value(i, v)) return "missing value after --refresh-factor";
       if(!number(v, o.refresh_factor) || !(o.refresh_factor > 1) || o.refresh_factor > 1e6)
         return "--refresh-factor takes a number greater than 1, not '" + v + "'";
+    }
+    else if(a == "--threads")
+    {
+      double n = 0;
+      if(!value(i, v)) return "missing value after --threads";
+      if(!number(v, n) || !(n >= 1) || n > 1024 || n != std::floor(n))
+        return "--threads takes a whole number from 1 to 1024, not '" + v + "'";
+      o.threads = static_cast<int>(n);
     }
     else if(a == "--stats-json")
     {

@@ -17,6 +17,7 @@ struct Run_summary
   std::string input, method, solver;
   double height = 0;
   bool automatic_height = false;
+  int solver_threads = 1;
   std::size_t vertices = 0, faces = 0, repaired_edges = 0;
   CGAL::Surface_mesh_parameterization::Cylindrical_distortion distortion;
   std::vector<std::pair<std::string, double>> seconds;
@@ -52,6 +53,7 @@ inline void write_stats_json(std::ostream& os, const Run_summary& s)
      << "  \"input\": " << json_string(s.input) << ",\n"
      << "  \"method\": " << json_string(s.method) << ",\n"
      << "  \"linear_solver\": " << json_string(s.solver) << ",\n"
+     << "  \"solver_threads\": " << s.solver_threads << ",\n"
      << "  \"height\": " << json_number(s.height) << ",\n"
      << "  \"height_automatic\": " << (s.automatic_height ? "true" : "false") << ",\n"
      << "  \"vertices\": " << s.vertices << ",\n"

@@ -2,7 +2,9 @@
 // (and optionally the measures as JSON). Every output appears whole or not at all.
 #include "Command_line_options.h"
 #include "Sampling_outputs.h"
+#include "Solver_threads.h"
 #include "Stats_json.h"
+#include "Transparent_huge_pages.h"
 
 #include <unistd.h>
 
@@ -104,6 +106,7 @@ int run(int argc, char** argv)
 
   auto start = std::chrono::steady_clock::now();
   Run_summary summary;
+  summary.solver_threads = set_solver_threads(options.threads > 0 ? options.threads : idle_cores());
   summary.input = options.input;
   summary.method = options.method;
   summary.solver = SMP::internal::Cylindrical::Sparse_cholesky::name();
@@ -209,6 +212,7 @@ extern "C" void on_interrupt(int signal_number)
 // outputs, not yet committed, are removed as the stack unwinds.
 int main(int argc, char** argv)
 {
+  restart_with_transparent_huge_pages(argv);
   for(int signal_number : {SIGINT, SIGTERM, SIGHUP})
     std::signal(signal_number, on_interrupt);
   try

@@ -140,6 +140,9 @@ TEST(CommandLine, BadOptionsExitWithStatusTwo)
   EXPECT_EQ(run_tool("a.off --method magic"), 2);
   EXPECT_EQ(run_tool("a.off --refresh-factor 0.5"), 2);
   EXPECT_EQ(run_tool("a.off --no-such-option"), 2);
+  EXPECT_EQ(run_tool("a.off --threads 0"), 2);
+  EXPECT_EQ(run_tool("a.off --threads 1.5"), 2);
+  EXPECT_EQ(run_tool("a.off --threads many"), 2);
   EXPECT_EQ(run_tool("--help"), 0);
 }
 
@@ -168,4 +171,23 @@ TEST(CommandLine, SamplingOutputs)
   EXPECT_FALSE(exists("cli_spring_cyl.obj"));
   EXPECT_FALSE(exists("cli_bad.pfm"));
   std::remove(input.c_str());
+}
+
+// The solver's thread count is the user's when given, and reported; the tool also runs
+// when the environment opts out of the transparent huge pages it asks for by default.
+TEST(CommandLine, ThreadsOptionAndHugePagesOptOut)
+{
+  const std::string input = write_tube(SMP::Tube_shape::Straight, 800, "cli_threads.off");
+  ASSERT_EQ(run_tool(input + " --method harmonic --threads 1 -o cli_threads.obj --stats-json cli_threads.json"), 0)
+    << read_file(stderr_file());
+  EXPECT_NE(read_file("cli_threads.json").find("\"solver_threads\": 1,"), std::string::npos);
+  const std::string opt_out = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ";
+  const std::string command = opt_out + CYLINDRICAL_TOOL_PATH + " " + input +
+                              " --method harmonic -o cli_threads2.obj 2> " + stderr_file();
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_file(stderr_file());
+  EXPECT_EQ(count_lines_starting_with(read_file("cli_threads2.obj"), "f "),
+            count_lines_starting_with(read_file("cli_threads.obj"), "f "));
+  for(const char* f : {"cli_threads.obj", "cli_threads2.obj", "cli_threads.json", "cli_threads.off"})
+    std::remove(f);
 }
