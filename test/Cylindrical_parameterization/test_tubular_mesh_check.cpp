@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iomanip>
 #include <functional>
 #include <string>
 
@@ -161,4 +163,47 @@ TEST(TubularMeshCheck, RepairSplitsEdgesJoiningOneBoundary)
       EXPECT_EQ(mesh.point(v).x(), soup.points[i][0]);
     ++i;
   }
+}
+
+// The OFF reader parses numbers with std::from_chars, and what that does not take whole
+// (a leading '+', hexadecimal floats) with strtod: every spelling gives the same point.
+TEST(TubularMeshCheck, OffNumbersInEverySpellingReadExactly)
+{
+  Mesh tube;
+  SMP::make_tube(SMP::Tube_shape::Straight, 200, tube);
+  const std::string path = "check_number_spellings.off";
+  {
+    std::ofstream out(path);
+    out << "OFF\n" << num_vertices(tube) << ' ' << num_faces(tube) << " 0\n";
+    int k = 0;
+    for(auto v : vertices(tube))
+    {
+      const Kernel::Point_3& p = tube.point(v);
+      char hex[64];
+      std::snprintf(hex, sizeof hex, "%a", p.x());
+      // rotate spellings: shortest round trip, '+' sign, hexadecimal, exponent form
+      if(k % 3 == 0)
+        out << hex;
+      else
+        out << (p.x() >= 0 ? "+" : "") << std::setprecision(17) << p.x();
+      out << ' ' << std::setprecision(17) << std::scientific << p.y() << std::defaultfloat << ' '
+          << std::setprecision(17) << p.z() << '\n';
+      ++k;
+    }
+    for(auto f : faces(tube))
+    {
+      out << 3;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, tube), tube))
+        out << ' ' << v.idx();
+      out << '\n';
+    }
+  }
+  Mesh mesh;
+  const auto reading = SMP::IO::read_tubular_mesh(path, mesh);
+  std::remove(path.c_str());
+  ASSERT_TRUE(reading.check.is_valid()) << reading.check.message;
+  ASSERT_EQ(num_vertices(mesh), num_vertices(tube));
+  auto original = vertices(tube).begin();
+  for(auto v : vertices(mesh))
+    EXPECT_EQ(mesh.point(v), tube.point(*original++));
 }
