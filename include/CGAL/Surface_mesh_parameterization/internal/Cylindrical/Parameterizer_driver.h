@@ -147,7 +147,11 @@ Error_code run_parameterizer(const TriangleMesh& tm,
   }
   catch(const std::bad_alloc&)
   {
-    return fail(report, ERROR_OUT_OF_MEMORY, "out of memory");
+    // Say how far the run got: the faces, and the last phase that completed.
+    const std::string after = report.phase_seconds.empty() ? std::string("before the first phase")
+                                                           : "after phase '" + report.phase_seconds.back().first + "'";
+    return fail(report, ERROR_OUT_OF_MEMORY,
+                "the map of " + std::to_string(num_faces(tm)) + " faces ran out of memory " + after);
   }
   report.code = OK;
   report.message = "Success";
