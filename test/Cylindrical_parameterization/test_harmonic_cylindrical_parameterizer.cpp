@@ -207,3 +207,49 @@ TEST(CylindricalDistortion, IsometryScoresOneAndScalingDoesNotMatter)
     EXPECT_GE(d.symmetric_stretch, 1.0);
   }
 }
+
+// The automatic height of the linear map comes from conjugate gradients preconditioned
+// with the map's own factorization (mean value weights), within an iteration budget,
+// else from a factorization of the cotangent system: every path must give the conformal
+// modulus of a direct solve.
+TEST(HarmonicCylindricalParameterizer, AutomaticHeightMatchesADirectSolve)
+{
+  namespace CI = SMP::internal::Cylindrical;
+  for(SMP::Tube_shape shape : SMP::all_tube_shapes)
+  {
+    Mapped_tube t;
+    SMP::make_tube(shape, 6000, t.mesh);
+    t.attach_maps();
+    const auto bhd = SMP::first_boundary_halfedge(t.mesh);
+    CI::Tube_mesh_view<Mesh> view(t.mesh, get(CGAL::vertex_point, t.mesh));
+    view.label_boundaries(bhd);
+    const CI::Tube_mesh& tube = view.mesh();
+    const double direct = CI::conformal_height(tube);
+    ASSERT_GT(direct, 0) << SMP::tube_shape_name(shape);
+
+    std::vector<double> w = CI::edge_weights(tube, SMP::Cylindrical_weights::Mean_value);
+    CI::clamp_positive_weights(w);
+    const CI::Laplacian_system interior = CI::assemble_laplacian(tube, w, CI::interior_vertices(tube));
+    CI::Sparse_cholesky factor(CI::Sparse_cholesky::method_for(interior.matrix.rows()));
+    ASSERT_TRUE(factor.factorize(interior.matrix));
+    { // conjugate gradients converge on their own, well within the budget
+      const std::vector<double> wc = CI::edge_weights(tube, SMP::Cylindrical_weights::Cotangent);
+      const CI::Laplacian_system cotangent = CI::assemble_laplacian(tube, wc, CI::interior_vertices(tube));
+      std::vector<double> f(tube.number_of_vertices(), 0.0);
+      for(int i = 0; i < tube.number_of_vertices(); ++i)
+        f[i] = tube.boundary[i] == CI::SECOND_BOUNDARY ? 1.0 : 0.0;
+      EXPECT_TRUE(CI::solve_free_preconditioned(tube, cotangent, factor, wc, f, 100)) << SMP::tube_shape_name(shape);
+    }
+    for(int budget : {1, 1000}) // too few iterations: the fallback; enough: conjugate gradients
+      EXPECT_NEAR(CI::conformal_height(tube, &factor, budget), direct, 1e-10 * direct)
+        << SMP::tube_shape_name(shape) << ", budget " << budget;
+
+    Harmonic parameterizer(t.turns, SMP::parameters::automatic_cylinder_height(true));
+    ASSERT_EQ(parameterizer.parameterize(t.mesh, bhd, t.uv), SMP::OK) << parameterizer.report().message;
+    EXPECT_NEAR(parameterizer.report().height, direct, 1e-10 * direct) << SMP::tube_shape_name(shape);
+    double highest_v = 0;
+    for(auto v : vertices(t.mesh))
+      highest_v = std::max(highest_v, t.uv[v].y());
+    EXPECT_DOUBLE_EQ(highest_v, parameterizer.report().height);
+  }
+}

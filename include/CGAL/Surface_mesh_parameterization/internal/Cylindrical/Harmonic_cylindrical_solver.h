@@ -11,9 +11,11 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -271,19 +273,78 @@ inline std::vector<char> interior_vertices(const Tube_mesh& mesh)
   return free;
 }
 
+/// A factorization used as the preconditioner of Eigen's conjugate gradient: the factor
+/// of another Laplacian on the same unknowns (it ignores the matrix it is given).
+class Factor_preconditioner
+{
+public:
+  explicit Factor_preconditioner(const Sparse_cholesky* factor = nullptr) : m_factor(factor) {}
+  template <class Matrix>
+  Factor_preconditioner& analyzePattern(const Matrix&) { return *this; }
+  template <class Matrix>
+  Factor_preconditioner& factorize(const Matrix&) { return *this; }
+  template <class Matrix>
+  Factor_preconditioner& compute(const Matrix&) { return *this; }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+  {
+    Eigen::VectorXd x;
+    if(!m_factor->solve(b, x))
+      x = b; // never taken for a factor that solved before; CG then only slows down
+    return x;
+  }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+private:
+  const Sparse_cholesky* m_factor;
+};
+
+/// Solves the system `s` (right-hand side from the fixed values of `x`) by conjugate
+/// gradients preconditioned with `factor`, a factorization of a spectrally close
+/// Laplacian on the same unknowns, to a relative residual of 1e-10 (the conformal height
+/// then agrees with a direct solve's to 1e-13). False when it does not converge within
+/// `max_iterations`.
+inline bool solve_free_preconditioned(const Tube_mesh& mesh, const Laplacian_system& s, const Sparse_cholesky& factor,
+                                      const std::vector<double>& w, std::vector<double>& x, int max_iterations)
+{
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower, Factor_preconditioner> cg;
+  cg.preconditioner() = Factor_preconditioner(&factor);
+  cg.setTolerance(1e-10);
+  cg.setMaxIterations(max_iterations);
+  cg.compute(s.matrix);
+  const Eigen::VectorXd b = laplacian_rhs(mesh, s, w, x, nullptr);
+  const Eigen::VectorXd sol = cg.solve(b);
+  if(cg.info() != Eigen::Success || !sol.allFinite())
+    return false;
+  for(int i = 0; i < mesh.number_of_vertices(); ++i)
+    if(s.unknown[i] != -1)
+      x[i] = sol[s.unknown[i]];
+  return true;
+}
+
 /// The height of the cylinder of radius 1 conformally equivalent to the tube: 2 pi / E,
 /// E the Dirichlet energy of the harmonic function 0 on one boundary and 1 on the other.
-/// Returns a non-positive number when the solve fails.
-inline double conformal_height(const Tube_mesh& mesh)
+/// `interior_factor`, if given, is a factorization of another Laplacian on the interior
+/// vertices (numbered as `assemble_laplacian` numbers them): the cotangent system is then
+/// solved by conjugate gradients preconditioned with it, at most `max_iterations`
+/// back-substitutions (a dozen on the generated tubes, 40 to 70 on CGAL's scans) instead
+/// of a factorization of its own, which is the fallback. Returns a non-positive number
+/// when the solve fails.
+inline double conformal_height(const Tube_mesh& mesh, const Sparse_cholesky* interior_factor = nullptr,
+                               int max_iterations = 0)
 {
   const std::vector<double> w = edge_weights(mesh, Cylindrical_weights::Cotangent);
   const Laplacian_system s = assemble_laplacian(mesh, w, interior_vertices(mesh));
-  Sparse_cholesky solver(Sparse_cholesky::method_for(s.matrix.rows()));
   std::vector<double> f(mesh.number_of_vertices());
   for(int i = 0; i < mesh.number_of_vertices(); ++i)
     f[i] = (mesh.boundary[i] == SECOND_BOUNDARY) ? 1.0 : 0.0;
-  if(s.matrix.rows() > 0 && (!solver.factorize(s.matrix) || !solve_free(mesh, s, solver, w, f, nullptr)))
-    return -1;
+  if(s.matrix.rows() > 0 &&
+     !(interior_factor != nullptr && max_iterations > 0 &&
+       solve_free_preconditioned(mesh, s, *interior_factor, w, f, max_iterations)))
+  {
+    Sparse_cholesky solver(Sparse_cholesky::method_for(s.matrix.rows()));
+    if(!solver.factorize(s.matrix) || !solve_free(mesh, s, solver, w, f, nullptr))
+      return -1;
+  }
   double energy = 0;
   for(std::size_t c = 0; c < w.size(); ++c)
   {
@@ -350,7 +411,9 @@ inline void wrap_into_map(const Tube_mesh& mesh, const std::vector<double>& lift
 }
 
 /// Computes the linear map of `mesh` (boundaries labelled) onto the cylinder of height
-/// `height`. Does not check the result.
+/// `height`, or of the conformal height if `height` is 0 (then `map.height` says which;
+/// the cotangent system is preconditioned with this map's factorization). Does not check
+/// the result.
 template <class PhaseCallback>
 Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int>& opposite,
                                     Cylindrical_weights weights, double height,
@@ -368,20 +431,39 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
   // v: Dirichlet on both boundaries.
   const Laplacian_system interior = assemble_laplacian(mesh, w, interior_vertices(mesh));
   end_phase("assemble");
+  const auto seconds_since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto start = std::chrono::steady_clock::now();
   Sparse_cholesky interior_solver(Sparse_cholesky::method_for(interior.matrix.rows()));
   if(interior.matrix.rows() > 0 && !interior_solver.factorize(interior.matrix))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  const double factorize_seconds = seconds_since(start);
   end_phase("factorize");
-  map.height = height;
+
+  // v / h: 0 on the first boundary, 1 on the second; scaled once the height is known.
+  start = std::chrono::steady_clock::now();
   map.v.assign(nv, 0.0);
   for(int i = 0; i < nv; ++i)
     if(mesh.boundary[i] == SECOND_BOUNDARY)
-      map.v[i] = height;
+      map.v[i] = 1.0;
   if(interior.matrix.rows() > 0 && !solve_free(mesh, interior, interior_solver, w, map.v, nullptr))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  const double solve_seconds = seconds_since(start);
+  if(height <= 0)
+  {
+    // Conjugate gradients preconditioned with this factor, given as many iterations
+    // (each about one solve) as a factorization of its own would take: at worst the
+    // automatic height costs twice what it costs alone, usually a fraction of it.
+    const int budget = static_cast<int>((std::min)(1000.0, factorize_seconds / (std::max)(solve_seconds, 1e-9)));
+    height = conformal_height(mesh, interior.matrix.rows() > 0 ? &interior_solver : nullptr, budget);
+    if(!(height > 0) || !std::isfinite(height))
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    end_phase("height");
+  }
+  map.height = height;
   for(int i = 0; i < nv; ++i) // the maximum principle holds up to rounding
-    if(mesh.boundary[i] == INTERIOR)
-      map.v[i] = std::min(height, std::max(0.0, map.v[i]));
+    map.v[i] = height * (mesh.boundary[i] == INTERIOR ? std::min(1.0, std::max(0.0, map.v[i])) : map.v[i]);
 
   std::vector<double> u(nv, 0.0);
   if(weights == Cylindrical_weights::Mean_value)

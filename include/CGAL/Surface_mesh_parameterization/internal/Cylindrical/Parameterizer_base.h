@@ -60,7 +60,8 @@ public:
                              [&self](const Tube_mesh& tube, const std::vector<int>& opposite, Cylindrical_map& map,
                                      Cylindrical_parameterization_report& report, Phase_timer& timer) {
                                return self.compute(tube, opposite, map, report, timer);
-                             });
+                             },
+                             Derived::finds_automatic_height);
   }
 
   /// the turns of every halfedge written by the last successful run

@@ -93,13 +93,15 @@ inline Error_code fail(Cylindrical_parameterization_report& report, Error_code c
 }
 
 /// Runs `compute(mesh, opposite, map, report, timer)` (which fills `map` for the height
-/// `map.height`, labels and points of `mesh` being set) between the common steps.
+/// `map.height`, labels and points of `mesh` being set) between the common steps. With an
+/// automatic height, the driver computes the conformal height first, unless
+/// `compute_finds_height`: then `map.height` is 0 and `compute` sets it.
 template <class TriangleMesh, class VertexPointMap, class VertexUVMap, class HalfedgeTurnsMap, class Compute>
 Error_code run_parameterizer(const TriangleMesh& tm,
                              typename boost::graph_traits<TriangleMesh>::halfedge_descriptor first_border,
                              VertexPointMap vpm, VertexUVMap uvmap, HalfedgeTurnsMap turns_map,
                              const Height_choice& height, Cylindrical_parameterization_report& report,
-                             Compute compute)
+                             Compute compute, bool compute_finds_height = false)
 {
   report = Cylindrical_parameterization_report();
   Phase_timer timer(report);
@@ -123,18 +125,20 @@ Error_code run_parameterizer(const TriangleMesh& tm,
 
     Cylindrical_map map;
     map.height = height.value;
-    if(height.automatic)
+    if(height.automatic && compute_finds_height)
+      map.height = 0;
+    else if(height.automatic)
     {
       map.height = conformal_height(mesh);
       if(!(map.height > 0) || !std::isfinite(map.height))
         return fail(report, ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the conformal modulus could not be computed");
       timer.end_phase("height");
     }
-    report.height = map.height;
 
     const Error_code code = compute(mesh, opposite, map, report, timer);
     if(code != OK)
       return fail(report, code, report.message.empty() ? cylindrical_error_message(code) : report.message);
+    report.height = map.height;
 
     const Cylindrical_map_check check = check_map(mesh, map, opposite);
     timer.end_phase("check");
