@@ -8,11 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <ctime>
-#include <iostream>
 #include <map>
 #include <random>
 #include <set>
@@ -502,36 +499,6 @@ TEST(ProgressiveMesh, OrderedStarOfInput)
   ASSERT_GE(b.neighbors.size(), 2u);
   EXPECT_EQ(b.neighbors, (std::vector<int>{2, 8, 7, 0}));
   EXPECT_EQ(b.faces.size() + 1, b.neighbors.size());
-}
-
-// Timing on a 1M-face tube (run with --gtest_also_run_disabled_tests). Prints wall and
-// process CPU times: the CPU time is the meaningful one on a shared machine.
-TEST(ProgressiveMesh, DISABLED_TimingOneMillionFaces)
-{
-  const Tube_mesh m = make_tube(500, 1001, 0.001, 0.0, false);
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  const Cyl::Progressive_mesh pm = Cyl::build_progressive_mesh(m);
-  const auto t1 = std::chrono::steady_clock::now();
-  const std::clock_t c1 = std::clock();
-  Cyl::Progressive_mesh_replay replay(pm);
-  Cyl::Vertex_star star;
-  std::size_t sum = 0;
-  while(!replay.done()) {
-    const Cyl::Vertex_split& s = replay.apply_next_split();
-    replay.ordered_star(s.removed, star);
-    sum += star.neighbors.size();
-  }
-  const auto t2 = std::chrono::steady_clock::now();
-  const std::clock_t c2 = std::clock();
-  auto cpu = [](std::clock_t a, std::clock_t b) { return double(b - a) / CLOCKS_PER_SEC; };
-  std::cout << m.number_of_faces() << " faces: build " << std::chrono::duration<double>(t1 - t0).count()
-            << " s (cpu " << cpu(c0, c1) << " s), replay with ordered stars "
-            << std::chrono::duration<double>(t2 - t1).count() << " s (cpu " << cpu(c1, c2) << " s); prism "
-            << pm.reached_prism << ", forced " << pm.forced_collapses << ", mean split degree "
-            << double(sum) / pm.splits.size() << ", changed faces per split "
-            << double(pm.changed_faces.size()) / pm.splits.size() << "\n";
-  EXPECT_TRUE(pm.reached_prism);
 }
 
 } // namespace

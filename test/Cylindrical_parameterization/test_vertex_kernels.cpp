@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -729,55 +728,4 @@ TEST(LocalOptimizer, InvalidStartIsReturnedUnchanged)
   ring.points_3[2] = ring.points_3[3];
   const CYL::Local_optimization_result r2 = CYL::optimize_in_ring(ring, Vec2{{0.1, 0}});
   EXPECT_EQ(r2.status, CYL::LOCAL_OPTIMIZATION_INVALID_START);
-}
-
-TEST(LocalOptimizer, DISABLED_TimingDegreeSix)
-{
-  std::mt19937_64 rng(31);
-  std::uniform_real_distribution<double> U(0, 1);
-  std::vector<Lifted_ring> rings;
-  std::vector<Vec2> starts;
-  CYL::Star_kernel kernel;
-  for(int k = 0; k < 1000; ++k) {
-    const Vec2 c{{6.283 * U(rng), 5 * U(rng)}};
-    Lifted_ring ring = random_star_ring(rng, 6, c, 1e-3, false);
-    set_surface(ring, c, 1e3 * (0.5 + U(rng)), 1e3 * (0.5 + U(rng)), 0.5);
-    starts.push_back(kernel.place(ring).point);
-    rings.push_back(ring);
-  }
-  CYL::Local_optimizer optimizer;
-  const int rounds = 300;
-  long iterations = 0;
-  double sink = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for(int r = 0; r < rounds; ++r)
-    for(std::size_t k = 0; k < rings.size(); ++k) {
-      const CYL::Local_optimization_result res = optimizer.optimize(rings[k], starts[k]);
-      iterations += res.iterations;
-      sink += res.point[0];
-    }
-  auto t1 = std::chrono::steady_clock::now();
-  const double calls = double(rounds) * rings.size();
-  const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / calls;
-  std::printf("[ timing   ] optimize, degree 6: %.0f ns per call, %.2f iterations per call (%g)\n",
-              ns, iterations / calls, sink);
-  // Warm (already optimal) starts, as in the later global sweeps.
-  for(std::size_t k = 0; k < rings.size(); ++k) starts[k] = optimizer.optimize(rings[k], starts[k]).point;
-  t0 = std::chrono::steady_clock::now();
-  iterations = 0;
-  for(int r = 0; r < rounds; ++r)
-    for(std::size_t k = 0; k < rings.size(); ++k) {
-      const CYL::Local_optimization_result res = optimizer.optimize(rings[k], starts[k]);
-      iterations += res.iterations;
-      sink += res.point[0];
-    }
-  t1 = std::chrono::steady_clock::now();
-  std::printf("[ timing   ] optimize from the optimum: %.0f ns per call, %.2f iterations (%g)\n",
-              std::chrono::duration<double, std::nano>(t1 - t0).count() / calls, iterations / calls, sink);
-  t0 = std::chrono::steady_clock::now();
-  for(int r = 0; r < rounds; ++r)
-    for(std::size_t k = 0; k < rings.size(); ++k) sink += kernel.place(rings[k]).point[0];
-  t1 = std::chrono::steady_clock::now();
-  std::printf("[ timing   ] place_in_kernel, degree 6: %.0f ns per call (%g)\n",
-              std::chrono::duration<double, std::nano>(t1 - t0).count() / calls, sink);
 }
