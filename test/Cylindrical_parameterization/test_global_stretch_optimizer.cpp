@@ -383,7 +383,9 @@ Compared compare_with_linear(SMP::Tube_shape shape, int faces, const NamedParame
   const Turns_map turns_linear = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns_linear", 0).first;
   SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map> linear(turns_linear, np);
   EXPECT_EQ(linear.parameterize(mesh, bhd, uv_linear), SMP::OK) << linear.report().message;
-  EXPECT_EQ(linear.report().height, height);
+  // the same conformal modulus: the linear map solves it by preconditioned conjugate
+  // gradients, the progressive method by a factorization
+  EXPECT_NEAR(linear.report().height, height, 1e-10 * height);
   c.linear = SMP::measure_cylindrical_distortion(mesh, uv_linear, turns_linear, height).symmetric_stretch;
   return c;
 }
