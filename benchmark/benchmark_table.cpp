@@ -67,17 +67,6 @@ const Paper_surface paper_surfaces[] = {
   {"head", SMP::Tube_shape::Head, 11538, 1.0},          {"bow", SMP::Tube_shape::Bow, 33702, 2.0},
   {"spring", SMP::Tube_shape::Spring, 19152, 10.0},     {"screwdriver", SMP::Tube_shape::Screwdriver, 53782, 3.0}};
 
-// The border halfedge of the boundary holding the boundary vertex of lowest index (as the
-// command-line tool chooses it).
-halfedge_descriptor first_border_halfedge(const Mesh& mesh)
-{
-  halfedge_descriptor best;
-  for(halfedge_descriptor h : halfedges(mesh))
-    if(is_border(h, mesh) && (best == Mesh::null_halfedge() || target(h, mesh) < target(best, mesh)))
-      best = h;
-  return best;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -329,7 +318,7 @@ int main(int argc, char** argv)
       continue;
     }
     in.height = (file_height == "auto") ? 0.0 : std::atof(file_height.c_str());
-    in.first = first_border_halfedge(in.mesh);
+    in.first = SMP::first_boundary_halfedge(in.mesh);
     run_input(in);
   }
 

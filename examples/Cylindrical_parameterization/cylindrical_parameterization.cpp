@@ -38,17 +38,6 @@ double seconds_since(std::chrono::steady_clock::time_point& start)
   return s;
 }
 
-// The border halfedge of the boundary holding the boundary vertex of lowest index: a
-// deterministic choice that makes generated tubes start at v = 0.
-halfedge_descriptor first_border_halfedge(const Mesh& mesh)
-{
-  halfedge_descriptor best;
-  for(halfedge_descriptor h : halfedges(mesh))
-    if(is_border(h, mesh) && (best == Mesh::null_halfedge() || target(h, mesh) < target(best, mesh)))
-      best = h;
-  return best;
-}
-
 // A progress bar on standard error, shown once a run has taken more than a second.
 class Progress_bar
 {
@@ -139,7 +128,7 @@ int run(int argc, char** argv)
 
   auto uvmap = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
   auto turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
-  const halfedge_descriptor bhd = first_border_halfedge(mesh);
+  const halfedge_descriptor bhd = SMP::first_boundary_halfedge(mesh); // deterministic: generated tubes start at v = 0
   const auto weights = options.weights == "cotangent" ? SMP::Cylindrical_weights::Cotangent
                                                       : SMP::Cylindrical_weights::Mean_value;
   SMP::Cylindrical_parameterization_report report;

@@ -207,3 +207,53 @@ TEST(TubularMeshCheck, OffNumbersInEverySpellingReadExactly)
   for(auto v : vertices(mesh))
     EXPECT_EQ(mesh.point(v), tube.point(*original++));
 }
+
+// The boundary mapped to v = 0 is the one holding the first border vertex, wherever it
+// is in the vertex order: here the first vertex of the mesh is an interior one.
+TEST(TubularMeshCheck, FirstBoundaryHalfedgeIsOnTheFirstBorderVertex)
+{
+  Mesh tube;
+  SMP::make_tube(SMP::Tube_shape::Straight, 400, tube);
+  std::vector<Kernel::Point_3> points;
+  for(auto v : vertices(tube))
+    points.push_back(tube.point(v));
+  std::vector<std::vector<std::size_t>> polygons;
+  for(auto f : faces(tube))
+  {
+    polygons.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tube), tube))
+      polygons.back().push_back(v.idx());
+  }
+  // move an interior vertex to the front, and a vertex of the far boundary right after it
+  std::size_t interior = 0, far_border = 0;
+  for(auto v : vertices(tube))
+  {
+    if(!interior && !CGAL::is_border(v, tube))
+      interior = v.idx();
+    if(CGAL::is_border(v, tube) && tube.point(v).z() > 0.5 * tube.point(*vertices(tube).begin()).z() + 1e-9)
+      far_border = v.idx();
+  }
+  ASSERT_NE(interior, 0u);
+  ASSERT_NE(far_border, 0u);
+  std::vector<std::size_t> order(points.size()); // new index -> old index
+  for(std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::swap(order[0], order[interior]);
+  std::swap(order[1], order[far_border == 1 ? interior : far_border]);
+  std::vector<std::size_t> new_index(order.size());
+  std::vector<Kernel::Point_3> reordered(points.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+    new_index[order[i]] = i, reordered[i] = points[order[i]];
+  for(auto& polygon : polygons)
+    for(auto& index : polygon)
+      index = new_index[index];
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(reordered, polygons, mesh);
+  ASSERT_FALSE(CGAL::is_border(*vertices(mesh).begin(), mesh));
+
+  const auto h = SMP::first_boundary_halfedge(mesh);
+  ASSERT_NE(h, Mesh::null_halfedge());
+  EXPECT_TRUE(CGAL::is_border(h, mesh));
+  EXPECT_EQ(target(h, mesh).idx(), 1u) << "the first border vertex is the second vertex";
+  EXPECT_EQ(SMP::first_boundary_halfedge(Mesh()), Mesh::null_halfedge());
+}

@@ -509,6 +509,29 @@ Tube_check_result check_tubular_polygon_soup(const PointRange& points, const Pol
   return Tube_check_result();
 }
 
+/// \ingroup PkgCylindricalParameterizationChecks
+///
+/// \brief the border halfedge whose target is the first border vertex of `mesh`, in the
+/// order of `vertices(mesh)`, or a null halfedge if `mesh` has no border. A deterministic
+/// choice of the boundary mapped to `v = 0`: the one holding the lowest-numbered boundary
+/// vertex of a file, and for the tubes of `Tubular_surface_generators.h` their start
+/// boundary (`t = 0`, e.g. `z = 0` of the straight tube).
+/// \tparam Mesh a model of `FaceGraph`.
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor first_boundary_halfedge(const Mesh& mesh)
+{
+  typedef boost::graph_traits<Mesh> GT;
+  for(typename GT::vertex_descriptor v : vertices(mesh))
+  {
+    if(halfedge(v, mesh) == GT::null_halfedge())
+      continue;
+    for(typename GT::halfedge_descriptor h : halfedges_around_target(v, mesh))
+      if(is_border(h, mesh))
+        return h;
+  }
+  return GT::null_halfedge();
+}
+
 } // namespace Surface_mesh_parameterization
 } // namespace CGAL
 

@@ -7,6 +7,7 @@
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_TUBULAR_SURFACE_GENERATORS_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_TUBULAR_SURFACE_GENERATORS_H
 
+#include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
 
 #include <CGAL/assertions.h>
@@ -727,28 +728,6 @@ inline void make_tube_soup(Tube_shape shape, int target_faces,
 {
   const std::pair<int, int> resolution = tube_resolution(shape, target_faces);
   make_tube_soup(shape, resolution.first, resolution.second, points, triangles);
-}
-
-/// \ingroup PkgCylindricalParameterizationGenerators
-///
-/// \brief the border halfedge whose target is the first vertex of `mesh` (in the order of
-/// `vertices(mesh)`), or a null halfedge if that vertex is not on a border. For the meshes
-/// of this header it lies on the start boundary (`t = 0`, e.g. `z = 0` of the straight
-/// tube): use it to choose that boundary as the first one (mapped to `v = 0`).
-/// \tparam Mesh a model of `FaceGraph`.
-template <class Mesh>
-typename boost::graph_traits<Mesh>::halfedge_descriptor first_boundary_halfedge(const Mesh& mesh)
-{
-  typedef boost::graph_traits<Mesh> GT;
-  if(vertices(mesh).begin() == vertices(mesh).end())
-    return GT::null_halfedge();
-  const typename GT::vertex_descriptor v0 = *vertices(mesh).begin();
-  if(halfedge(v0, mesh) == GT::null_halfedge())
-    return GT::null_halfedge();
-  for(typename GT::halfedge_descriptor h : halfedges_around_target(v0, mesh))
-    if(is_border(h, mesh))
-      return h;
-  return GT::null_halfedge();
 }
 
 } // namespace Surface_mesh_parameterization
