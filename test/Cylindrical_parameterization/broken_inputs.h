@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -383,6 +384,29 @@ inline bool write_soup_off(const std::string& path, const Polygon_soup& soup)
     for(std::size_t v : f)
       out << ' ' << v;
     out << '\n';
+  }
+  return bool(out);
+}
+
+/// Writes the triangles of `soup` as a binary STL (coordinates as float, as the format
+/// stores them; zero normals, which readers recompute); `header` fills the 80-byte header.
+inline bool write_soup_binary_stl(const std::string& path, const Polygon_soup& soup, const std::string& header)
+{
+  std::ofstream out(path, std::ios::binary);
+  char header_bytes[80] = {};
+  header.copy(header_bytes, sizeof(header_bytes) - 1);
+  out.write(header_bytes, sizeof(header_bytes));
+  const std::uint32_t n = static_cast<std::uint32_t>(soup.polygons.size());
+  out.write(reinterpret_cast<const char*>(&n), 4);
+  for(const std::vector<std::size_t>& f : soup.polygons)
+  {
+    float values[12] = {0, 0, 0};
+    for(int i = 0; i < 3; ++i)
+      for(int k = 0; k < 3; ++k)
+        values[3 + 3 * i + k] = static_cast<float>(soup.points[f[i]][k]);
+    out.write(reinterpret_cast<const char*>(values), sizeof(values));
+    const std::uint16_t attribute = 0;
+    out.write(reinterpret_cast<const char*>(&attribute), 2);
   }
   return bool(out);
 }

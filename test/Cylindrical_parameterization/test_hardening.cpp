@@ -89,26 +89,6 @@ void write_text(const std::string& path, const std::string& text)
   out << text;
 }
 
-/// A binary STL of a soup's triangles (coordinates as float, as the format stores them).
-void write_binary_stl(const std::string& path, const TS::Polygon_soup& soup)
-{
-  std::ofstream out(path, std::ios::binary);
-  const char header[80] = "binary STL written by test_hardening";
-  out.write(header, 80);
-  const std::uint32_t n = static_cast<std::uint32_t>(soup.polygons.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
-  for(const auto& f : soup.polygons)
-  {
-    float values[12] = {0, 0, 0};
-    for(int i = 0; i < 3; ++i)
-      for(int k = 0; k < 3; ++k)
-        values[3 + 3 * i + k] = static_cast<float>(soup.points[f[i]][k]);
-    out.write(reinterpret_cast<const char*>(values), sizeof(values));
-    const std::uint16_t attribute = 0;
-    out.write(reinterpret_cast<const char*>(&attribute), 2);
-  }
-}
-
 /// The straight tube of broken_inputs.h (16 around, 12 along, radius 1, length 4).
 TS::Polygon_soup small_tube() { return TS::detail::straight_tube(); }
 
@@ -372,7 +352,7 @@ TEST(Hardening, InfiniteAndNanCoordinates)
       EXPECT_TRUE(maps_untouched(mesh, m));
     }
     // a binary STL stores the float as it is: read, then reported as non-finite
-    write_binary_stl("hardening_nonfinite.stl", soup);
+    TS::write_soup_binary_stl("hardening_nonfinite.stl", soup, "binary STL written by test_hardening");
     const SMP::Tube_check_result from_stl = file_verdict("hardening_nonfinite.stl");
     EXPECT_EQ(from_stl.defect, SMP::Tube_defect::Non_finite_point) << from_stl.message;
     expect_rejected_by_tool("hardening_nonfinite.stl", "NaN or infinite");

@@ -70,21 +70,7 @@ void write_in_other_formats(const std::string& stem, const TS::Polygon_soup& sou
   CGAL::IO::write_STL(folder + "/" + stem + "_ascii.stl", points, soup.polygons,
                       CGAL::parameters::use_binary_mode(false).stream_precision(8));
   // A binary STL whose header starts with none of the words the target sniffs.
-  std::ofstream out(folder + "/" + stem + "_binary.stl", std::ios::binary);
-  char header[80] = "BINARY STL seed of fuzz_tube_file";
-  out.write(header, 80);
-  const std::uint32_t n = static_cast<std::uint32_t>(soup.polygons.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
-  for(const auto& f : soup.polygons)
-  {
-    float values[12] = {0, 0, 1};
-    for(int i = 0; i < 3; ++i)
-      for(int k = 0; k < 3; ++k)
-        values[3 + 3 * i + k] = static_cast<float>(soup.points[f[i]][k]);
-    out.write(reinterpret_cast<const char*>(values), sizeof(values));
-    const std::uint16_t attribute = 0;
-    out.write(reinterpret_cast<const char*>(&attribute), 2);
-  }
+  TS::write_soup_binary_stl(folder + "/" + stem + "_binary.stl", soup, "BINARY STL seed of fuzz_tube_file");
 }
 
 } // namespace
