@@ -116,13 +116,13 @@ const Mapped_tube& mapped_tube()
   return tube;
 }
 
-void BM_local_optimization_interior(benchmark::State& state)
+// Newton from the kernel placement of `ring` to its optimum, as a vertex split does.
+void run_local_optimization(benchmark::State& state, const CI::Lifted_ring& ring, const char* empty_kernel)
 {
-  const CI::Lifted_ring ring = mapped_tube().ring(mapped_tube().interior_vertex());
   CI::Star_kernel kernel;
   const CI::Kernel_placement start = kernel.place(ring);
   if(!start.placed())
-    return state.SkipWithError("the ring's kernel is empty");
+    return state.SkipWithError(empty_kernel);
   CI::Local_optimizer optimizer;
   int iterations = 0;
   for(auto _ : state)
@@ -134,25 +134,17 @@ void BM_local_optimization_interior(benchmark::State& state)
   state.counters["degree"] = double(ring.degree());
   state.counters["newton_steps"] = iterations;
 }
+
+void BM_local_optimization_interior(benchmark::State& state)
+{
+  run_local_optimization(state, mapped_tube().ring(mapped_tube().interior_vertex()), "the ring's kernel is empty");
+}
 BENCHMARK(BM_local_optimization_interior);
 
 void BM_local_optimization_boundary(benchmark::State& state)
 {
-  const CI::Lifted_ring ring = mapped_tube().ring(mapped_tube().boundary_vertex());
-  CI::Star_kernel kernel;
-  const CI::Kernel_placement start = kernel.place(ring); // the middle of its interval
-  if(!start.placed())
-    return state.SkipWithError("the fan's kernel is empty");
-  CI::Local_optimizer optimizer;
-  int iterations = 0;
-  for(auto _ : state)
-  {
-    const CI::Local_optimization_result r = optimizer.optimize(ring, start.point);
-    benchmark::DoNotOptimize(r.point);
-    iterations = r.iterations;
-  }
-  state.counters["degree"] = double(ring.degree());
-  state.counters["newton_steps"] = iterations;
+  // the kernel placement of a boundary fan is the middle of its interval
+  run_local_optimization(state, mapped_tube().ring(mapped_tube().boundary_vertex()), "the fan's kernel is empty");
 }
 BENCHMARK(BM_local_optimization_boundary);
 
