@@ -3,7 +3,8 @@
 // at a time. glibc's malloc backs its memory with transparent huge pages (2 MiB) only
 // when the tunable glibc.malloc.hugetlb=1 is set, and tunables are read when a process
 // starts: the tool sets it and executes itself again, once. Measured on a quiet machine
-// (benchmark/README.md): 1M faces 6.7 s -> 5.0 s, 50k faces 0.23 s -> 0.17 s.
+// (benchmark/README.md): 1M faces 6.7 to 8.2 s -> 4.7 to 6.4 s, 50k faces 0.23 s -> 0.15
+// to 0.20 s.
 // A GLIBC_TUNABLES that already says glibc.malloc.hugetlb (=0 to opt out) is kept.
 #ifndef CYLINDRICAL_PARAMETERIZATION_TRANSPARENT_HUGE_PAGES_H
 #define CYLINDRICAL_PARAMETERIZATION_TRANSPARENT_HUGE_PAGES_H

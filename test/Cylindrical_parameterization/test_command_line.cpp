@@ -29,9 +29,10 @@ inline std::string stderr_file()
 
 namespace {
 
-int run_tool(const std::string& arguments)
+// `environment`: variable assignments for the tool's run ("NAME=value "), or nothing.
+int run_tool(const std::string& arguments, const std::string& environment = "")
 {
-  const std::string command = std::string(CYLINDRICAL_TOOL_PATH) + " " + arguments + " 2> " + stderr_file();
+  const std::string command = environment + CYLINDRICAL_TOOL_PATH + " " + arguments + " 2> " + stderr_file();
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -181,11 +182,8 @@ TEST(CommandLine, ThreadsOptionAndHugePagesOptOut)
   ASSERT_EQ(run_tool(input + " --method harmonic --threads 1 -o cli_threads.obj --stats-json cli_threads.json"), 0)
     << read_file(stderr_file());
   EXPECT_NE(read_file("cli_threads.json").find("\"solver_threads\": 1,"), std::string::npos);
-  const std::string opt_out = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ";
-  const std::string command = opt_out + CYLINDRICAL_TOOL_PATH + " " + input +
-                              " --method harmonic -o cli_threads2.obj 2> " + stderr_file();
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_file(stderr_file());
+  ASSERT_EQ(run_tool(input + " --method harmonic -o cli_threads2.obj", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 "), 0)
+    << read_file(stderr_file());
   EXPECT_EQ(count_lines_starting_with(read_file("cli_threads2.obj"), "f "),
             count_lines_starting_with(read_file("cli_threads.obj"), "f "));
   for(const char* f : {"cli_threads.obj", "cli_threads2.obj", "cli_threads.json", "cli_threads.off"})

@@ -252,15 +252,21 @@ inline Eigen::VectorXd laplacian_rhs(const Tube_mesh& mesh, const Laplacian_syst
   return b;
 }
 
+/// Writes the solution `sol` of the system `s` into the free vertices of `x`.
+inline void put_free_values(const Laplacian_system& s, const Eigen::VectorXd& sol, std::vector<double>& x)
+{
+  for(std::size_t i = 0; i < s.unknown.size(); ++i)
+    if(s.unknown[i] != -1)
+      x[i] = sol[s.unknown[i]];
+}
+
 inline bool solve_free(const Tube_mesh& mesh, const Laplacian_system& s, const Sparse_cholesky& solver,
                        const std::vector<double>& w, std::vector<double>& x, const std::vector<double>* jump)
 {
   Eigen::VectorXd sol;
   if(!solver.solve(laplacian_rhs(mesh, s, w, x, jump), sol))
     return false;
-  for(int i = 0; i < mesh.number_of_vertices(); ++i)
-    if(s.unknown[i] != -1)
-      x[i] = sol[s.unknown[i]];
+  put_free_values(s, sol, x);
   return true;
 }
 
@@ -315,9 +321,7 @@ inline bool solve_free_preconditioned(const Tube_mesh& mesh, const Laplacian_sys
   const Eigen::VectorXd sol = cg.solve(b);
   if(cg.info() != Eigen::Success || !sol.allFinite())
     return false;
-  for(int i = 0; i < mesh.number_of_vertices(); ++i)
-    if(s.unknown[i] != -1)
-      x[i] = sol[s.unknown[i]];
+  put_free_values(s, sol, x);
   return true;
 }
 
@@ -459,7 +463,7 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
     height = conformal_height(mesh, interior.matrix.rows() > 0 ? &interior_solver : nullptr, budget);
     if(!(height > 0) || !std::isfinite(height))
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    end_phase("height");
+    end_phase("height"); // with the v solve above, which the budget needed first
   }
   map.height = height;
   for(int i = 0; i < nv; ++i) // the maximum principle holds up to rounding

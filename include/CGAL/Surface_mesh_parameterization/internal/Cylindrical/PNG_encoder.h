@@ -30,17 +30,16 @@ inline bool write_rgb8_png(std::ostream& os, int width, int height, const unsign
   image.format = PNG_FORMAT_RGB;
   // First call: the encoded size only; second: the bytes.
   png_alloc_size_t size = 0;
-  if(!png_image_write_to_memory(&image, nullptr, &size, 0, rgb, 0, nullptr))
+  std::vector<unsigned char> bytes;
+  bool encoded = png_image_write_to_memory(&image, nullptr, &size, 0, rgb, 0, nullptr) != 0;
+  if(encoded)
   {
-    png_image_free(&image);
-    return false;
+    bytes.resize(size);
+    encoded = png_image_write_to_memory(&image, bytes.data(), &size, 0, rgb, 0, nullptr) != 0;
   }
-  std::vector<unsigned char> bytes(size);
-  if(!png_image_write_to_memory(&image, bytes.data(), &size, 0, rgb, 0, nullptr))
-  {
-    png_image_free(&image);
+  png_image_free(&image);
+  if(!encoded)
     return false;
-  }
   os.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(size));
   return os.good();
 }
