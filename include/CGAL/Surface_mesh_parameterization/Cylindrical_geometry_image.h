@@ -50,6 +50,40 @@ struct Cylindrical_geometry_image
   double v_of_row(int j) const { return j == nv - 1 ? height : height * static_cast<double>(j) / (nv - 1); }
 };
 
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+namespace Cylindrical {
+
+/// Locates every sample of the `nu x nv` grid of a located map, row by row, and calls
+/// `visit(k, location)` with the sample's index `i + nu j`. The one loop behind the
+/// geometry image and every attribute image, so they see the same faces and weights.
+template <class Locator, class Visit>
+void for_each_grid_sample(const Locator& locator, int nu, int nv, Visit&& visit)
+{
+  Cylindrical_geometry_image grid;
+  grid.nu = nu;
+  grid.nv = nv;
+  grid.height = locator.height();
+  const auto& faces = locator.grid();
+  for(int j = 0; j < nv; ++j)
+  {
+    const double v = grid.v_of_row(j);
+    int hint = -1;
+    for(int i = 0; i < nu; ++i)
+    {
+      const Lifted_location l = faces.locate(grid.u_of_column(i), v, hint);
+      hint = l.face;
+      // every v of the grid is in [0, h]: a sample always finds a face
+      CGAL_assertion(l.face >= 0);
+      visit(grid.index(i, j), l);
+    }
+  }
+}
+
+} // namespace Cylindrical
+} // namespace internal
+#endif // DOXYGEN_RUNNING
+
 /// \ingroup PkgCylindricalParameterizationSampling
 ///
 /// \brief samples the geometry image of `nu x nv` samples of a located map into
@@ -67,24 +101,13 @@ void make_cylindrical_geometry_image(const Cylindrical_point_location<TriangleMe
   image.height = locator.height();
   image.positions.resize(3 * static_cast<std::size_t>(nu) * nv);
   image.sample_faces.resize(static_cast<std::size_t>(nu) * nv);
-  const auto& grid = locator.grid();
-  for(int j = 0; j < nv; ++j)
-  {
-    const double v = image.v_of_row(j);
-    int hint = -1;
-    for(int i = 0; i < nu; ++i)
-    {
-      const auto l = grid.locate(image.u_of_column(i), v, hint);
-      hint = l.face;
-      const std::size_t k = image.index(i, j);
+  internal::Cylindrical::for_each_grid_sample(
+    locator, nu, nv, [&](std::size_t k, const internal::Cylindrical::Lifted_location& l) {
       image.sample_faces[k] = l.face;
-      // every v of the grid is in [0, h]: a sample always finds a face
-      CGAL_assertion(l.face >= 0);
       const auto p = l.face >= 0 ? locator.surface_point(l.face, l.barycentric) : std::array<double, 3>{{0, 0, 0}};
       for(int c = 0; c < 3; ++c)
         image.positions[3 * k + c] = static_cast<float>(p[c]);
-    }
-  }
+    });
 }
 
 /// \ingroup PkgCylindricalParameterizationSampling
