@@ -18,6 +18,7 @@ option(CYLINDRICAL_BUILD_TESTS "Build the test suite" ON)
 option(CYLINDRICAL_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
 option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
+option(CYLINDRICAL_USE_VTK "Read and write VTK files (.vtp, .vtk) when VTK is found" ON)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -77,6 +78,24 @@ else()
   endif()
   target_link_libraries(cylindrical_image_io INTERFACE OpenImageIO::OpenImageIO)
   message(STATUS "OpenEXR files and image tests: OpenImageIO ${OpenImageIO_VERSION} (CMake config)")
+endif()
+
+# VTK: only IO/VTK_tubular_mesh.h (.vtp and .vtk files with their point data) and what
+# includes it. Only the modules it uses are linked, to keep the programs' start-up short.
+set(CYLINDRICAL_HAVE_VTK FALSE)
+add_library(cylindrical_vtk INTERFACE)
+if(CYLINDRICAL_USE_VTK)
+  find_package(VTK QUIET COMPONENTS IOXML IOLegacy CommonDataModel CommonCore CommonExecutionModel)
+  if(VTK_FOUND)
+    target_link_libraries(cylindrical_vtk INTERFACE VTK::IOXML VTK::IOLegacy VTK::CommonDataModel
+                                                    VTK::CommonCore VTK::CommonExecutionModel)
+    target_compile_definitions(cylindrical_vtk INTERFACE CGAL_CYLINDRICAL_HAVE_VTK)
+    set(CYLINDRICAL_HAVE_VTK TRUE)
+    message(STATUS "VTK files (.vtp, .vtk): VTK ${VTK_VERSION}")
+  endif()
+endif()
+if(NOT CYLINDRICAL_HAVE_VTK)
+  message(STATUS "VTK files (.vtp, .vtk): off (VTK not found; Debian: libvtk9-dev)")
 endif()
 
 # Everything the project's own programs link: the library, libpng for the sampling

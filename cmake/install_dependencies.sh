@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
           libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
-          libopenimageio-dev pkg-config
+          libopenimageio-dev pkg-config libvtk9-dev
           doxygen clang libclang-rt-14-dev libcgal-demo)
 missing=()
 for p in "${packages[@]}"; do

@@ -8,7 +8,7 @@ option(CYLINDRICAL_BUILD_FUZZERS "Build the libFuzzer target (needs clang)" OFF)
 set(CYLINDRICAL_FUZZ_SECONDS 40 CACHE STRING "Time budget of the CTest fuzz_tube_file_bounded")
 
 add_executable(fuzz_tube_file_replay fuzz_tube_file.cpp fuzz_replay_main.cpp)
-target_link_libraries(fuzz_tube_file_replay PRIVATE cylindrical_programs)
+target_link_libraries(fuzz_tube_file_replay PRIVATE cylindrical_programs cylindrical_vtk)
 add_test(NAME fuzz_tube_file_bounded
          COMMAND fuzz_tube_file_replay --seed 20261214 --mutations 1000000 --max-seconds ${CYLINDRICAL_FUZZ_SECONDS}
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions
@@ -25,7 +25,7 @@ if(CYLINDRICAL_BUILD_FUZZERS)
   endif()
   set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_executable(fuzz_tube_file fuzz_tube_file.cpp)
-  target_link_libraries(fuzz_tube_file PRIVATE cylindrical_programs)
+  target_link_libraries(fuzz_tube_file PRIVATE cylindrical_programs cylindrical_vtk)
   target_compile_options(fuzz_tube_file PRIVATE ${fuzz_flags})
   target_link_options(fuzz_tube_file PRIVATE ${fuzz_flags})
 endif()

@@ -9,6 +9,9 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
+#ifdef CGAL_CYLINDRICAL_HAVE_VTK
+#include <CGAL/Surface_mesh_parameterization/IO/VTK_tubular_mesh.h>
+#endif
 
 #include <unistd.h>
 
@@ -52,6 +55,10 @@ const char* extension_for(const std::uint8_t* data, std::size_t size)
     return "stl";
   if(starts_with("GOCAD"))
     return "ts";
+  if(starts_with("<?xml") || starts_with("<VTKFile"))
+    return "vtp";
+  if(starts_with("# vtk"))
+    return "vtk";
   // OFF, COFF, NOFF, STOFF, 4OFF, nOFF...: the first word ends with "OFF"
   std::size_t word = 0;
   while(word < size && word < 8 && !std::isspace(data[word]))
@@ -164,7 +171,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fclose(f);
   }
   Mesh mesh;
-  const SMP::IO::Tubular_mesh_reading reading = SMP::IO::read_tubular_mesh(path, mesh);
+  const std::string extension = extension_for(data, size);
+  SMP::IO::Tubular_mesh_reading reading;
+  if(extension == "vtp" || extension == "vtk")
+  {
+#ifdef CGAL_CYLINDRICAL_HAVE_VTK
+    std::vector<SMP::IO::Vertex_attribute> attributes;
+    reading = SMP::IO::read_VTK_tubular_mesh(path, mesh, attributes);
+    if(reading.check.is_valid())
+      for(const auto& a : attributes)
+        if(a.size() != num_vertices(mesh))
+          finding("attribute '" + a.name + "' does not have one value per vertex");
+#else
+    std::remove(path.c_str());
+    return 0;
+#endif
+  }
+  else
+    reading = SMP::IO::read_tubular_mesh(path, mesh);
   std::remove(path.c_str());
 
   if(verbose())

@@ -124,6 +124,48 @@ Cylindrical_distortion measure_cylindrical_distortion(const TriangleMesh& tm, Ve
   return internal::Cylindrical::measure_distortion(view.mesh(), map);
 }
 
+/// \ingroup PkgCylindricalParameterizationChecks
+///
+/// \brief the symmetric stretch `(G^2 + g^2 + G^-2 + g^-2)/4` of every face of the map,
+/// in the order of `faces(tm)`, with the surface scaled as in
+/// `measure_cylindrical_distortion()` (whose `symmetric_stretch` is their
+/// 3D-area-weighted mean); infinity for a flipped or degenerate face. For files that
+/// show where a map stretches.
+/// \param tm the tube
+/// \param uvmap `(u, v)` of every vertex
+/// \param turns_map the turns of every halfedge
+/// \param height the height `h` of the cylinder
+/// \param np optional `vertex_point_map`
+template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap,
+          class NamedParameters = parameters::Default_named_parameters>
+std::vector<double> cylindrical_face_symmetric_stretch(const TriangleMesh& tm, VertexUVMap uvmap,
+                                                       HalfedgeTurnsMap turns_map, double height,
+                                                       const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
+  const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);
+  const auto& mesh = view.mesh();
+  const double scale = internal::Cylindrical::surface_scale(internal::Cylindrical::surface_area(mesh), height);
+  std::vector<double> stretch(mesh.faces.size(), std::numeric_limits<double>::infinity());
+  for(int f = 0; f < mesh.number_of_faces(); ++f)
+  {
+    const auto& t = mesh.faces[f];
+    const auto p = internal::Cylindrical::unrolled_face(mesh, map, f);
+    const auto m = internal::Cylindrical::face_metric(p[0], p[1], p[2], mesh.points[t[0]], mesh.points[t[1]],
+                                                      mesh.points[t[2]], scale);
+    // as measure_distortion(): the determinant from the areas
+    const double area_ratio = m.surface_area / m.parameter_area;
+    const double det = area_ratio * area_ratio;
+    if(m.parameter_area > 0 && det > 0 && std::isfinite(m.a + m.c))
+      stretch[f] = 0.25 * (m.a + m.c) * (1 + 1 / det);
+  }
+  return stretch;
+}
+
 } // namespace Surface_mesh_parameterization
 } // namespace CGAL
 

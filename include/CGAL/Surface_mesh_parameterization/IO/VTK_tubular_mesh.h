@@ -1,0 +1,463 @@
+// VTK files of tubes with their point data, through VTK's own readers and writer: reads
+// `.vtp` (XML PolyData, any encoding VMTK, SimVascular or ParaView write, appended and
+// zlib-compressed included) and legacy `.vtk` PolyData; writes a mapped tube as `.vtp`
+// with `u`, `v`, the attributes, the turns and the per-face symmetric stretch. VTK's
+// messages go to a capturing output window and an error observer, never to stderr,
+// and any of them fails the read. The only header of the package that needs VTK.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_VTK_TUBULAR_MESH_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_VTK_TUBULAR_MESH_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
+#include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace IO {
+
+#ifndef DOXYGEN_RUNNING
+} // namespace IO
+namespace internal {
+namespace Cylindrical {
+
+/// Collects VTK's error and warning texts instead of printing them.
+class VTK_message_collector : public vtkOutputWindow
+{
+public:
+  static VTK_message_collector* New()
+  {
+    auto* collector = new VTK_message_collector;
+    collector->InitializeObjectBase();
+    return collector;
+  }
+  vtkTypeMacro(VTK_message_collector, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override { add(text); }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  std::string first_error;
+  void add(const char* text)
+  {
+    if(first_error.empty() && text != nullptr)
+    {
+      // VTK's texts read "ERROR: In file, line N\nclass (0x...): message": keep the message
+      std::string t(text);
+      const std::size_t colon = t.find("): ");
+      first_error = colon == std::string::npos ? t : t.substr(colon + 3);
+      while(!first_error.empty() && (first_error.back() == '\n' || first_error.back() == ' '))
+        first_error.pop_back();
+    }
+  }
+
+private:
+  VTK_message_collector() = default;
+};
+
+/// An observer that turns an object's `ErrorEvent` into a message of the collector.
+class VTK_error_observer : public vtkCommand
+{
+public:
+  static VTK_error_observer* New()
+  {
+    auto* observer = new VTK_error_observer;
+    observer->InitializeObjectBase();
+    return observer;
+  }
+  VTK_message_collector* collector = nullptr;
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if(collector != nullptr)
+      collector->add(static_cast<const char*>(data));
+  }
+};
+
+/// While alive, every VTK message goes to `collector` (the output window is global:
+/// one capture at a time, so parallel reads take turns).
+class VTK_message_capture
+{
+public:
+  VTK_message_capture()
+    : m_lock(mutex()), m_previous(vtkOutputWindow::GetInstance()),
+      collector(vtkSmartPointer<VTK_message_collector>::New())
+  {
+    vtkOutputWindow::SetInstance(collector);
+  }
+  ~VTK_message_capture() { vtkOutputWindow::SetInstance(m_previous); }
+  VTK_message_capture(const VTK_message_capture&) = delete;
+  VTK_message_capture& operator=(const VTK_message_capture&) = delete;
+
+  /// also observe `object`'s own errors (VTK sends them there when observed)
+  void observe(vtkObject* object)
+  {
+    auto observer = vtkSmartPointer<VTK_error_observer>::New();
+    observer->collector = collector;
+    object->AddObserver(vtkCommand::ErrorEvent, observer);
+  }
+
+private:
+  static std::mutex& mutex()
+  {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> m_lock;
+  vtkSmartPointer<vtkOutputWindow> m_previous;
+
+public:
+  vtkSmartPointer<VTK_message_collector> collector;
+};
+
+} // namespace Cylindrical
+} // namespace internal
+namespace IO {
+#endif
+
+/// \ingroup PkgCylindricalParameterizationIO
+///
+/// \brief reads the tube of the VTK PolyData file `path` (`.vtp`: XML, any encoding and
+/// compression; `.vtk`: legacy, ASCII or binary) into `tm` and its numeric point-data
+/// arrays into `attributes` (in the order of `vertices(tm)`), then checks and repairs it
+/// as `read_tubular_mesh()` does.
+///
+/// Never prints; on failure `tm` and `attributes` are empty and `check` says why:
+/// `ERROR_EMPTY_MESH` for a file that cannot be opened or parsed (truncated, a corrupt
+/// compressed block, not PolyData: VTK's own message follows), that has no points or no
+/// polygons (lines and triangle strips are named), or whose point-data array has not
+/// one value per point; `ERROR_NON_TRIANGULAR_MESH` for a polygon that is not a
+/// triangle (triangulate it first); `ERROR_DEGENERATE_INPUT` for a non-finite point;
+/// or the verdicts of `check_tubular_polygon_soup()` and `check_tubular_mesh()`.
+template <class TriangleMesh>
+Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh& tm,
+                                           std::vector<Vertex_attribute>& attributes, bool repair = true)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  namespace cyl = Surface_mesh_parameterization::internal::Cylindrical;
+  Tubular_mesh_reading result;
+  clear(tm);
+  attributes.clear();
+  auto fail = [&](Error_code code, Tube_defect defect, const std::string& message) {
+    result.check = cyl::make_defect(code, defect, message);
+    clear(tm);
+    attributes.clear();
+    return result;
+  };
+  {
+    std::ifstream probe(path, std::ios::binary | std::ios::ate);
+    if(!probe)
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "cannot open '" + path + "'");
+    if(probe.tellg() <= 0)
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "'" + path + "' is empty");
+  }
+  const std::string ext = cyl::lower_case_extension(path);
+  if(ext != "vtp" && ext != "vtk")
+    return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                "cannot read '" + path + "' as VTK PolyData: the extension must be .vtp or .vtk");
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  try
+  {
+    vtkSmartPointer<vtkPolyData> data;
+    {
+      Surface_mesh_parameterization::internal::Cylindrical::VTK_message_capture capture;
+      vtkSmartPointer<vtkAlgorithm> reader;
+      if(ext == "vtp")
+      {
+        auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        capture.observe(xml);
+        xml->SetFileName(path.c_str());
+        xml->Update();
+        data = xml->GetOutput();
+        reader = xml;
+      }
+      else
+      {
+        auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+        capture.observe(legacy);
+        legacy->SetFileName(path.c_str());
+        if(!legacy->IsFilePolyData())
+          capture.collector->add("): the file is not legacy VTK PolyData (another dataset type, or not a VTK file)");
+        else
+        {
+          legacy->Update();
+          data = legacy->GetOutput();
+        }
+        reader = legacy;
+      }
+      if(!capture.collector->first_error.empty() || reader->GetErrorCode() != 0 || data == nullptr)
+        return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                    "cannot read '" + path + "': " +
+                      (capture.collector->first_error.empty() ? std::string("VTK's reader failed")
+                                                              : capture.collector->first_error));
+    }
+    const vtkIdType n = data->GetNumberOfPoints();
+    if(n == 0)
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "'" + path + "' has no points");
+    vtkCellArray* polys = data->GetPolys();
+    const vtkIdType n_polys = polys ? polys->GetNumberOfCells() : 0;
+    const vtkIdType n_strips = data->GetStrips() ? data->GetStrips()->GetNumberOfCells() : 0;
+    if(n_polys == 0 || n_strips > 0)
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                  "'" + path + "' has " + std::to_string(n_polys) + " polygons, " + std::to_string(n_strips) +
+                    " triangle strips, " +
+                    std::to_string(data->GetLines() ? data->GetLines()->GetNumberOfCells() : 0) +
+                    " lines: the surface must be given as polygons (triangles), without strips");
+
+    points.reserve(static_cast<std::size_t>(n));
+    for(vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      data->GetPoint(i, p);
+      if(!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+        return fail(ERROR_DEGENERATE_INPUT, Tube_defect::Non_finite_point,
+                    "'" + path + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
+      points.push_back(Point(p[0], p[1], p[2]));
+    }
+    polygons.reserve(static_cast<std::size_t>(n_polys));
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    for(vtkIdType c = 0; c < n_polys; ++c)
+    {
+      polys->GetCellAtId(c, ids);
+      if(ids->GetNumberOfIds() != 3)
+        return fail(ERROR_NON_TRIANGULAR_MESH, Tube_defect::Not_triangle_mesh,
+                    "'" + path + "': polygon " + std::to_string(c) + " has " + std::to_string(ids->GetNumberOfIds()) +
+                      " vertices; only triangles are read (triangulate the surface first, e.g. with ParaView's "
+                      "Triangulate filter or vtkTriangleFilter)");
+      std::vector<std::size_t> triangle(3);
+      for(int k = 0; k < 3; ++k)
+      {
+        const vtkIdType id = ids->GetId(k);
+        if(id < 0 || id >= n)
+          return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                      "'" + path + "': polygon " + std::to_string(c) + " refers to point " + std::to_string(id) +
+                        " of " + std::to_string(n));
+        triangle[k] = static_cast<std::size_t>(id);
+      }
+      polygons.push_back(triangle);
+    }
+
+    vtkPointData* point_data = data->GetPointData();
+    for(int a = 0; point_data != nullptr && a < point_data->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = point_data->GetArray(a);
+      if(array == nullptr) // strings and other non-numeric arrays
+        continue;
+      Vertex_attribute attribute;
+      attribute.name = array->GetName() ? array->GetName() : "array_" + std::to_string(a);
+      attribute.components = static_cast<std::size_t>(array->GetNumberOfComponents());
+      if(array->GetNumberOfTuples() != n || attribute.components == 0)
+        return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                    "'" + path + "': point-data array '" + attribute.name + "' has " +
+                      std::to_string(array->GetNumberOfTuples()) + " values, the mesh " + std::to_string(n) +
+                      " points");
+      attribute.values.resize(attribute.components * static_cast<std::size_t>(n));
+      for(vtkIdType i = 0; i < n; ++i)
+        for(std::size_t c = 0; c < attribute.components; ++c)
+          attribute.values[attribute.components * i + c] = array->GetComponent(i, static_cast<int>(c));
+      attributes.push_back(std::move(attribute));
+    }
+  }
+  catch(const std::bad_alloc&)
+  {
+    return fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "out of memory while reading '" + path + "'");
+  }
+  result.read = true;
+
+  try
+  {
+    auto verdict = [&]() {
+      clear(tm);
+      attributes.clear();
+      return result;
+    };
+    result.check = check_tubular_polygon_soup(points, polygons);
+    if(!result.check.is_valid())
+      return verdict();
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+    if(num_vertices(tm) != points.size())
+      return fail(ERROR_NOT_A_TUBE, Tube_defect::Isolated_vertex,
+                  "'" + path + "': " + std::to_string(points.size() - num_vertices(tm)) + " points belong to no polygon");
+    result.check = check_tubular_mesh(tm);
+    if(repair && result.check.is_repairable())
+    {
+      result.repaired_edges = repair_tubular_mesh(tm);
+      result.check = check_tubular_mesh(tm);
+    }
+    if(!result.check.is_valid())
+      return verdict();
+    Surface_mesh_parameterization::internal::Cylindrical::extend_attributes_to_split_vertices(tm, points.size(), attributes);
+  }
+  catch(const std::bad_alloc&)
+  {
+    return fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "out of memory while checking '" + path + "'");
+  }
+  return result;
+}
+
+/// \ingroup PkgCylindricalParameterizationIO
+///
+/// \brief writes the map `(uvmap, turns_map)` of `tm` onto the cylinder of height
+/// `height` to `path` as VTK XML PolyData (binary, appended, zlib-compressed), published
+/// whole or not at all. Point data: `u`, `v`, `uv` (the two as the active texture
+/// coordinates) and every array of `attributes`; cell data: `turns` and `corner_u` (per
+/// face corner, in the order `source(halfedge(f))`, `target(halfedge(f))`,
+/// `target(next(halfedge(f)))`: the turns of the halfedge leaving the corner and the
+/// corner's lifted `u`) and `symmetric_stretch`; field data: `cylinder_height`.
+/// \return false, with the reason in `error`, when the file cannot be written
+template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap>
+bool write_cylindrical_VTP(const std::string& path, const TriangleMesh& tm, VertexUVMap uvmap,
+                           HalfedgeTurnsMap turns_map, double height, const std::vector<Vertex_attribute>& attributes,
+                           std::string& error)
+{
+  const auto vpm = get_const_property_map(CGAL::vertex_point, tm);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto index = get(CGAL::dynamic_vertex_property_t<vtkIdType>(), tm);
+  auto u = vtkSmartPointer<vtkDoubleArray>::New(), v = vtkSmartPointer<vtkDoubleArray>::New();
+  auto uv = vtkSmartPointer<vtkDoubleArray>::New();
+  u->SetName("u");
+  v->SetName("v");
+  uv->SetName("uv");
+  uv->SetNumberOfComponents(2);
+  vtkIdType next_index = 0;
+  for(auto vd : vertices(tm))
+  {
+    const auto& p = get(vpm, vd);
+    points->InsertNextPoint(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const auto t = get(uvmap, vd);
+    u->InsertNextValue(CGAL::to_double(t.x()));
+    v->InsertNextValue(CGAL::to_double(t.y()));
+    uv->InsertNextTuple2(CGAL::to_double(t.x()), CGAL::to_double(t.y()));
+    put(index, vd, next_index++);
+  }
+  data->SetPoints(points);
+  data->GetPointData()->AddArray(u);
+  data->GetPointData()->AddArray(v);
+  data->GetPointData()->SetTCoords(uv);
+  for(const Vertex_attribute& a : attributes)
+  {
+    if(a.size() != static_cast<std::size_t>(next_index))
+    {
+      error = "attribute '" + a.name + "' has " + std::to_string(a.size()) + " values, the mesh " +
+              std::to_string(next_index) + " vertices";
+      return false;
+    }
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(a.name.c_str());
+    array->SetNumberOfComponents(static_cast<int>(a.components));
+    array->SetNumberOfTuples(next_index);
+    for(std::size_t k = 0; k < a.values.size(); ++k)
+      array->SetValue(static_cast<vtkIdType>(k), a.values[k]);
+    data->GetPointData()->AddArray(array);
+  }
+
+  auto triangles = vtkSmartPointer<vtkCellArray>::New();
+  auto turns = vtkSmartPointer<vtkIntArray>::New();
+  auto corner_u = vtkSmartPointer<vtkDoubleArray>::New();
+  turns->SetName("turns");
+  turns->SetNumberOfComponents(3);
+  corner_u->SetName("corner_u");
+  corner_u->SetNumberOfComponents(3);
+  for(auto fd : faces(tm))
+  {
+    const auto h0 = halfedge(fd, tm);
+    const decltype(h0) hs[3] = {h0, next(h0, tm), next(next(h0, tm), tm)};
+    vtkIdType ids[3];
+    double lifted[3];
+    int k[3];
+    for(int c = 0; c < 3; ++c)
+    {
+      ids[c] = get(index, source(hs[c], tm));
+      k[c] = get(turns_map, hs[c]);
+      const double us = CGAL::to_double(get(uvmap, source(hs[c], tm)).x());
+      lifted[c] = c == 0 ? us
+                         : Cylinder_domain_traits::lift(lifted[c - 1], CGAL::to_double(get(uvmap, source(hs[c - 1], tm)).x()),
+                                                         us, k[c - 1]);
+    }
+    triangles->InsertNextCell(3, ids);
+    turns->InsertNextTuple3(k[0], k[1], k[2]);
+    corner_u->InsertNextTuple3(lifted[0], lifted[1], lifted[2]);
+  }
+  data->SetPolys(triangles);
+  const std::vector<double> stretch = cylindrical_face_symmetric_stretch(tm, uvmap, turns_map, height);
+  auto stretch_array = vtkSmartPointer<vtkDoubleArray>::New();
+  stretch_array->SetName("symmetric_stretch");
+  for(double s : stretch)
+    stretch_array->InsertNextValue(s);
+  data->GetCellData()->AddArray(turns);
+  data->GetCellData()->AddArray(corner_u);
+  data->GetCellData()->AddArray(stretch_array);
+  auto h = vtkSmartPointer<vtkDoubleArray>::New();
+  h->SetName("cylinder_height");
+  h->InsertNextValue(height);
+  data->GetFieldData()->AddArray(h);
+
+  std::string text;
+  {
+    Surface_mesh_parameterization::internal::Cylindrical::VTK_message_capture capture;
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    capture.observe(writer);
+    writer->SetInputData(data);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    writer->WriteToOutputStringOn();
+    if(!writer->Write() || !capture.collector->first_error.empty())
+    {
+      error = "VTK cannot encode the map: " + capture.collector->first_error;
+      return false;
+    }
+    text = writer->GetOutputString();
+  }
+  Atomic_output_file file(path, std::ios::out | std::ios::binary);
+  if(!file.is_open())
+  {
+    error = "cannot create '" + path + "'";
+    return false;
+  }
+  file.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  if(!file.commit())
+  {
+    error = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+} // namespace IO
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_IO_VTK_TUBULAR_MESH_H
