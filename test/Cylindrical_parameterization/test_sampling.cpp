@@ -4,7 +4,7 @@
 // boundary rows, the analytic straight cylinder, normals), remeshes (a valid tube with
 // the seam joined, no flipped face on any generated tube), and the files (PFM read back
 // through OpenImageIO, PNG, EXR, the iso-line texture set, the SVG, the tool's outputs).
-#include "../../examples/Cylindrical_parameterization/Sampling_outputs.h"
+#include "../../tools/Sampling_outputs.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>

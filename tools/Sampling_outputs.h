@@ -26,15 +26,6 @@
 #include <string>
 #include <vector>
 
-/// The lines of the tool's usage text for the sampling options.
-inline const char* sampling_usage()
-{
-  return "  --geometry-image NUxNV     sample the map on an NU x NV grid (u = i/(NU-1), v = h j/(NV-1))\n"
-         "  --geometry-image-output P  write P.pfm (float x y z, first row v = 0), P_normals.png, P_positions.png\n"
-         "  --remesh FILE.off|obj|ply|stl  the tube remeshed from the geometry image (default 257x257)\n"
-         "  --texture                  an iso-line texture: OUTPUT_textured.obj, OUTPUT.mtl, OUTPUT_isolines.png\n";
-}
-
 /// What the sampling options ask for, with every file name spelled out.
 struct Sampling_plan
 {

@@ -84,12 +84,12 @@ int run(int argc, char** argv)
   const std::string problem = parse_command_line(argc, argv, options);
   if(options.help)
   {
-    std::cout << usage() << "Sampling outputs:\n" << sampling_usage();
+    std::cout << usage();
     return 0;
   }
   if(!problem.empty())
   {
-    std::cerr << "cylindrical_parameterization: " << problem << "\n" << usage();
+    std::cerr << "cylindrical_parameterization: " << problem << " (--help lists the options)\n";
     return 2;
   }
 

@@ -1,0 +1,20 @@
+# The command-line tool, the tube generator and the program that draws the manual's
+# sampling pictures: programs of the project, not part of the installed library.
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+# What the tool's own headers need (the option parser, the JSON writer); the tests that
+# include those headers link it too.
+add_library(cylindrical_tool_support INTERFACE)
+target_link_libraries(cylindrical_tool_support INTERFACE cylindrical_programs Boost::program_options
+                      nlohmann_json::nlohmann_json)
+
+add_executable(cylindrical_parameterization cylindrical_parameterization.cpp)
+target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_tool_support ${CMAKE_DL_LIBS})
+
+add_executable(generate_tube generate_tube.cpp)
+target_link_libraries(generate_tube PRIVATE cylindrical_programs)
+
+# The pictures of the manual's sampling section (doc/figures/).
+add_executable(sampling_pictures sampling_pictures.cpp)
+target_link_libraries(sampling_pictures PRIVATE cylindrical_programs)

@@ -1,0 +1,56 @@
+// The `--stats-json` output of the command-line tool: measures, height, counts, times,
+// written with nlohmann-json (non-finite numbers, which JSON lacks, come out as null).
+#ifndef CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
+#define CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
+
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+struct Run_summary
+{
+  std::string input, method, solver;
+  double height = 0;
+  bool automatic_height = false;
+  int solver_threads = 1;
+  std::size_t vertices = 0, faces = 0, repaired_edges = 0;
+  CGAL::Surface_mesh_parameterization::Cylindrical_distortion distortion;
+  std::vector<std::pair<std::string, double>> seconds;
+};
+
+inline nlohmann::ordered_json stats_json(const Run_summary& s)
+{
+  const auto& d = s.distortion;
+  nlohmann::ordered_json j;
+  j["input"] = s.input;
+  j["method"] = s.method;
+  j["linear_solver"] = s.solver;
+  j["solver_threads"] = s.solver_threads;
+  j["height"] = s.height;
+  j["height_automatic"] = s.automatic_height;
+  j["vertices"] = s.vertices;
+  j["faces"] = s.faces;
+  j["repaired_edges"] = s.repaired_edges;
+  j["measures"] = {{"flipped_faces", d.flipped_faces},
+                   {"symmetric_stretch", d.symmetric_stretch},
+                   {"l2_stretch", d.l2_stretch},
+                   {"linf_stretch", d.linf_stretch},
+                   {"inverse_l2_stretch", d.inverse_l2_stretch},
+                   {"area_distortion", d.area_distortion},
+                   {"area_distortion_95", d.area_distortion_95},
+                   {"angle_distortion", d.angle_distortion}};
+  nlohmann::ordered_json seconds = nlohmann::ordered_json::object();
+  for(const auto& phase : s.seconds)
+    seconds[phase.first] = phase.second;
+  j["seconds"] = seconds;
+  return j;
+}
+
+inline void write_stats_json(std::ostream& os, const Run_summary& s) { os << stats_json(s).dump(2) << "\n"; }
+
+#endif // CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
