@@ -15,7 +15,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 
 option(CYLINDRICAL_BUILD_TESTS "Build the test suite" ON)
-option(CYLINDRICAL_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
+option(CYLINDRICAL_BUILD_EXAMPLES "Build the manual's examples" ON)
+option(CYLINDRICAL_BUILD_TOOLS "Build the command-line tool and the tube generator" ON)
 option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
 
@@ -23,28 +24,36 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
 
+# The library: one INTERFACE target that carries everything a user needs. Inside the
+# tree it is CGAL::Cylindrical_parameterization (an alias), and installed it has the
+# same name (EXPORT_NAME), so programs in and out of the tree are written alike.
 add_library(CGAL_Cylindrical_parameterization INTERFACE)
 add_library(CGAL::Cylindrical_parameterization ALIAS CGAL_Cylindrical_parameterization)
+set_target_properties(CGAL_Cylindrical_parameterization PROPERTIES EXPORT_NAME Cylindrical_parameterization)
 target_include_directories(CGAL_Cylindrical_parameterization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(CGAL_Cylindrical_parameterization INTERFACE cxx_std_17)
-target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+# libpng: the PNG pictures of the IO headers (the geometry image itself needs no image library).
+find_package(PNG REQUIRED)
+# CGAL::CGAL is an alias: spelled out for the installed target, which would name the
+# aliased target otherwise.
+target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE
+  $<BUILD_INTERFACE:CGAL::CGAL> $<INSTALL_INTERFACE:CGAL::CGAL> Eigen3::Eigen PNG::PNG)
 # CGAL's own planar parameterizers (mean value, ARAP: the cut-and-glue baseline) compile
 # their default Eigen solvers only with CGAL's Eigen switch, as CGAL::Eigen3_support sets it.
 target_compile_definitions(CGAL_Cylindrical_parameterization INTERFACE CGAL_EIGEN3_ENABLED)
 
-# CHOLMOD (supernodal Cholesky) makes the linear solves of large meshes several
-# times faster than Eigen's own SimplicialLDLT, which remains the fallback.
+# CHOLMOD (supernodal Cholesky) makes the linear solves of large meshes several times
+# faster than Eigen's own SimplicialLDLT, which remains the fallback. When found, the
+# library target carries it (and its switch), installed too: see cmake/FindCHOLMOD.cmake.
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 set(CYLINDRICAL_HAVE_CHOLMOD FALSE)
 if(CYLINDRICAL_USE_CHOLMOD)
-  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-  find_library(CHOLMOD_LIBRARY cholmod)
-  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
-    add_library(CGAL_Cylindrical_parameterization_cholmod INTERFACE)
-    target_include_directories(CGAL_Cylindrical_parameterization_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(CGAL_Cylindrical_parameterization_cholmod INTERFACE ${CHOLMOD_LIBRARY})
-    target_compile_definitions(CGAL_Cylindrical_parameterization_cholmod INTERFACE CGAL_CYLINDRICAL_USE_CHOLMOD)
+  find_package(CHOLMOD)
+  if(CHOLMOD_FOUND)
+    target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE SuiteSparse::CHOLMOD)
+    target_compile_definitions(CGAL_Cylindrical_parameterization INTERFACE CGAL_CYLINDRICAL_USE_CHOLMOD)
     set(CYLINDRICAL_HAVE_CHOLMOD TRUE)
     message(STATUS "Sparse Cholesky: CHOLMOD (${CHOLMOD_LIBRARY})")
   endif()
@@ -52,10 +61,6 @@ endif()
 if(NOT CYLINDRICAL_HAVE_CHOLMOD)
   message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT (CHOLMOD not found)")
 endif()
-
-# libpng encodes the PNG files of the sampling outputs (the geometry image itself needs
-# no image library).
-find_package(PNG REQUIRED)
 
 # OpenImageIO: only IO/Geometry_image_EXR.h (OpenEXR) and the tests, which read the
 # written images back with it. Kept out of the programs: its hundreds of shared
@@ -79,14 +84,13 @@ else()
   message(STATUS "OpenEXR files and image tests: OpenImageIO ${OpenImageIO_VERSION} (CMake config)")
 endif()
 
-# Everything the project's own programs link: the library, libpng for the sampling
-# outputs and the optional solver.
+# Everything the project's own programs link: the library as a user gets it.
 add_library(cylindrical_programs INTERFACE)
-target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization PNG::PNG)
-if(CYLINDRICAL_HAVE_CHOLMOD)
-  target_link_libraries(cylindrical_programs INTERFACE CGAL_Cylindrical_parameterization_cholmod)
-endif()
+target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameterization)
 
+if(CYLINDRICAL_BUILD_TOOLS OR CYLINDRICAL_BUILD_TESTS OR CYLINDRICAL_BUILD_BENCHMARKS)
+  add_subdirectory(tools) # the tests and benchmarks run the tool
+endif()
 if(CYLINDRICAL_BUILD_EXAMPLES)
   add_subdirectory(examples/Cylindrical_parameterization)
 endif()
@@ -94,26 +98,29 @@ if(CYLINDRICAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test/Cylindrical_parameterization)
   add_subdirectory(test/fuzz)
+  include(test/consumer_tests.cmake)
 endif()
 if(CYLINDRICAL_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 add_subdirectory(doc)
 
-# Install: headers plus a CMake package, so users write
-#   find_package(CGAL_Cylindrical_parameterization) and link
-#   CGAL::Cylindrical_parameterization.
+# Install: the headers and a CMake package, so a program outside the tree writes
+#   find_package(CGAL_Cylindrical_parameterization REQUIRED)
+#   target_link_libraries(my_program PRIVATE CGAL::Cylindrical_parameterization)
+# The package config finds CGAL, Eigen, libpng and (if this build used it) CHOLMOD.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(CYLINDRICAL_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS CGAL_Cylindrical_parameterization EXPORT CGAL_Cylindrical_parameterizationTargets)
-install(EXPORT CGAL_Cylindrical_parameterizationTargets NAMESPACE CGAL::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
+install(EXPORT CGAL_Cylindrical_parameterizationTargets NAMESPACE CGAL:: DESTINATION ${CYLINDRICAL_CONFIG_DIR})
 configure_package_config_file(cmake/CGAL_Cylindrical_parameterizationConfig.cmake.in
   ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
+  INSTALL_DESTINATION ${CYLINDRICAL_CONFIG_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfig.cmake
               ${CMAKE_BINARY_DIR}/CGAL_Cylindrical_parameterizationConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Cylindrical_parameterization)
+              cmake/FindCHOLMOD.cmake
+        DESTINATION ${CYLINDRICAL_CONFIG_DIR})

@@ -3,9 +3,10 @@
 # Safe to run again: apt-get skips what is already there. Needs root (or sudo).
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
+          libboost-program-options-dev nlohmann-json3-dev
           libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
           libopenimageio-dev pkg-config
-          doxygen clang libclang-rt-14-dev libcgal-demo)
+          doxygen graphviz clang libclang-rt-14-dev libcgal-demo)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
