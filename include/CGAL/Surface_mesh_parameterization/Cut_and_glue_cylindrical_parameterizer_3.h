@@ -9,7 +9,7 @@
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Cut_and_glue.h>
-#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_base.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_base.h>
 
 #include <new>
 
@@ -39,23 +39,40 @@ namespace Surface_mesh_parameterization {
 /// \tparam HalfedgeTurnsMap a `ReadWritePropertyMap`, key `halfedge_descriptor`, value
 ///         `int`; by default a dynamic halfedge property of the mesh
 ///
-/// Named parameters: `cylinder_height` (default 1), `automatic_cylinder_height`.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{cylinder_height}
+///     \cgalParamDescription{the height `h` of the cylinder of radius 1}
+///     \cgalParamType{`double`} \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{automatic_cylinder_height}
+///     \cgalParamDescription{the height from the conformal modulus of the tube, overriding `cylinder_height`}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex points, valid for every mesh the object maps}
+///     \cgalParamType{a `ReadablePropertyMap` from `vertex_descriptor` to a CGAL `Point_3`}
+///     \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
-/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; the turns and
-/// the report are shared by the copies that function makes.
+/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; a parameterizer
+/// is a value, reusable on any number of meshes (`Cylindrical_parameterizer_base`).
 template <class TriangleMesh, class HalfedgeTurnsMap = CGAL::Default>
 class Cut_and_glue_cylindrical_parameterizer_3
-  : public internal::Cylindrical::Parameterizer_base<Cut_and_glue_cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
+  : public Cylindrical_parameterizer_base<Cut_and_glue_cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
                                                       TriangleMesh, HalfedgeTurnsMap>
 {
-  using Base = internal::Cylindrical::Parameterizer_base<Cut_and_glue_cylindrical_parameterizer_3, TriangleMesh,
+  using Base = Cylindrical_parameterizer_base<Cut_and_glue_cylindrical_parameterizer_3, TriangleMesh,
                                                          HalfedgeTurnsMap>;
   friend Base;
 
 public:
   using typename Base::Turns_map;
 
-  /// uses the mesh's own dynamic halfedge property for the turns
+  /// writes the turns into a new `Halfedge_turns_map` per run (or fails with
+  /// `ERROR_WRONG_PARAMETER` when `HalfedgeTurnsMap` is another type)
+  /// \param method the planar parameterizer of the first stage
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Cut_and_glue_cylindrical_parameterizer_3(
     Cut_and_glue_planar_method method = Cut_and_glue_planar_method::Mean_value_coordinates,
@@ -63,7 +80,10 @@ public:
     : Base(np), m_method(method)
   {}
 
-  /// writes the turns into `turns`
+  /// writes the turns into `turns` at every run
+  /// \param turns the turns map
+  /// \param method the planar parameterizer of the first stage
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   Cut_and_glue_cylindrical_parameterizer_3(Turns_map turns,
                                            Cut_and_glue_planar_method method = Cut_and_glue_planar_method::Mean_value_coordinates,

@@ -1,8 +1,8 @@
 // Named parameters of the cylindrical parameterization package, in CGAL's style.
 // CGAL 5.5 generates its setters from a fixed list, so this package adds its own tags
 // and a thin class derived from `CGAL::Named_function_parameters` that carries the
-// package's setters. Order rule: the package's parameters first, CGAL's after, e.g.
-// `parameters::cylinder_height(3.0).refresh_factor(1.5).vertex_point_map(vpm)`.
+// package's setters, and also the setters of the CGAL parameters the package reads
+// (`vertex_point_map`), so a chain of them can come in any order.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_NAMED_PARAMETERS_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_NAMED_PARAMETERS_H
 
@@ -23,7 +23,67 @@ enum verify_each_split_t { verify_each_split };
 } // namespace internal_np
 
 /// \ingroup PkgCylindricalParameterizationNamedParameters
-/// A CGAL named-parameter pack that also has the package's setters.
+///
+/// \brief a CGAL named-parameter pack (`CGAL::Named_function_parameters`) that also has
+/// the setters of the package's parameters.
+///
+/// Start a pack with a function of `CGAL::Surface_mesh_parameterization::parameters`
+/// and chain the setters in any order, e.g.
+/// `parameters::vertex_point_map(vpm).cylinder_height(5.0).refresh_factor(2.0)`.
+/// The package's parameters and `vertex_point_map` return this class, so any of them
+/// can follow; CGAL's other setters return CGAL's own pack, after which only CGAL's
+/// setters can follow. Pass a pack to a CGAL function as `CGAL_parameters`.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{cylinder_height}
+///     \cgalParamDescription{the height `h` of the cylinder of radius 1: the domain is
+///       `[0, 1) × [0, h]`}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{automatic_cylinder_height}
+///     \cgalParamDescription{whether the height is the conformal modulus of the tube
+///       (`2π / E` with `E` the Dirichlet energy of the harmonic function that is 0 on one
+///       boundary and 1 on the other); overrides `cylinder_height`}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{cylindrical_weights}
+///     \cgalParamDescription{the edge weights of the linear map}
+///     \cgalParamType{`Cylindrical_weights`}
+///     \cgalParamDefault{`Cylindrical_weights::Mean_value` (positive: always bijective)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refresh_factor}
+///     \cgalParamDescription{progressive method: the vertex count grows by this factor
+///       between two optimization passes over all vertices}
+///     \cgalParamType{`double`, greater than 1}
+///     \cgalParamDefault{1.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_final_sweeps}
+///     \cgalParamDescription{progressive method: the most passes over all vertices at the
+///       end, which stop earlier when the energy no longer decreases}
+///     \cgalParamType{`int`, at least 0}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback}
+///     \cgalParamDescription{called with the fraction of the work done, in `[0, 1]`;
+///       returning `false` cancels the run with `ERROR_CANCELLED`, the user's maps untouched}
+///     \cgalParamType{`std::function<bool(double)>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{verify_each_split}
+///     \cgalParamDescription{progressive method: check the whole map after every vertex
+///       split (slow; for tests)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices, read instead of the mesh's own}
+///     \cgalParamType{a `ReadablePropertyMap` with key `vertex_descriptor` and a `Point_3`
+///       of a CGAL kernel as value}
+///     \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
@@ -31,63 +91,57 @@ struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Ba
   using CGAL_parameters = CGAL::Named_function_parameters<T, Tag, Base>;
   using CGAL_parameters::CGAL_parameters;
 
-#define CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(NAME)                                          \
-  template <typename K>                                                                     \
-  Cylindrical_named_parameters<K, internal_np::NAME##_t, CGAL_parameters> NAME(const K& k) const \
-  {                                                                                         \
-    return Cylindrical_named_parameters<K, internal_np::NAME##_t, CGAL_parameters>(k, *this); \
+#define CGAL_CYLINDRICAL_ADD_SETTER(NAME, TAG)                                                  \
+  template <typename K>                                                                         \
+  Cylindrical_named_parameters<K, TAG, CGAL_parameters> NAME(const K& k) const                  \
+  {                                                                                             \
+    return Cylindrical_named_parameters<K, TAG, CGAL_parameters>(k, *this);                     \
   }
-  /// adds the height `h` of the cylinder of radius 1 (`double`, default 1)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(cylinder_height)
-  /// adds whether the height comes from the conformal modulus of the tube (`bool`, default false); overrides `cylinder_height`
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(automatic_cylinder_height)
-  /// adds the edge weights of the linear map (`Cylindrical_weights`, default `Mean_value`)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(cylindrical_weights)
-  /// adds progressive method: a pass over all vertices whenever their count has grown by this factor (`double` > 1, default 1.5)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(refresh_factor)
-  /// adds progressive method: the bound on the final optimization passes (`int`, default 10)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(max_final_sweeps)
-  /// adds called with the fraction done in [0, 1]; returning false cancels with `ERROR_CANCELLED` (`std::function<bool(double)>`)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(progress_callback)
-  /// adds progressive method: check the whole map after every vertex split, for tests (`bool`, default false)
-  CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER(verify_each_split)
-#undef CGAL_CYLINDRICAL_ADD_NAMED_PARAMETER
+  /// sets `cylinder_height`: the height `h` of the cylinder of radius 1
+  CGAL_CYLINDRICAL_ADD_SETTER(cylinder_height, internal_np::cylinder_height_t)
+  /// sets `automatic_cylinder_height`: whether the height is the tube's conformal modulus
+  CGAL_CYLINDRICAL_ADD_SETTER(automatic_cylinder_height, internal_np::automatic_cylinder_height_t)
+  /// sets `cylindrical_weights`: the edge weights of the linear map
+  CGAL_CYLINDRICAL_ADD_SETTER(cylindrical_weights, internal_np::cylindrical_weights_t)
+  /// sets `refresh_factor`: the growth of the vertex count between two global passes
+  CGAL_CYLINDRICAL_ADD_SETTER(refresh_factor, internal_np::refresh_factor_t)
+  /// sets `max_final_sweeps`: the most passes over all vertices at the end
+  CGAL_CYLINDRICAL_ADD_SETTER(max_final_sweeps, internal_np::max_final_sweeps_t)
+  /// sets `progress_callback`: called with the fraction done, returns `false` to cancel
+  CGAL_CYLINDRICAL_ADD_SETTER(progress_callback, internal_np::progress_callback_t)
+  /// sets `verify_each_split`: check the whole map after every vertex split
+  CGAL_CYLINDRICAL_ADD_SETTER(verify_each_split, internal_np::verify_each_split_t)
+  /// sets CGAL's `vertex_point_map`: the points of the vertices
+  CGAL_CYLINDRICAL_ADD_SETTER(vertex_point_map, CGAL::internal_np::vertex_point_t)
+#undef CGAL_CYLINDRICAL_ADD_SETTER
 };
 
 /// \ingroup PkgCylindricalParameterizationNamedParameters
-/// Starters of the package's named parameters.
-///
-/// - `cylinder_height(double h)`: the height of the cylinder of radius 1 (default 1).
-/// - `automatic_cylinder_height(bool)`: take the height from the conformal modulus of the
-///   tube, overriding `cylinder_height` (default false).
-/// - `cylindrical_weights(Cylindrical_weights)`: weights of the linear map (default `Mean_value`).
-/// - `refresh_factor(double)`: a global pass whenever the vertex count has grown by this
-///   factor (progressive method, default 1.5).
-/// - `max_final_sweeps(int)`: bound on the final passes over all vertices (default 10).
-/// - `progress_callback(std::function<bool(double)>)`: called with the fraction done;
-///   returning false cancels with `ERROR_CANCELLED`.
-/// - `verify_each_split(bool)`: check the whole map after every vertex split (slow, for tests).
+/// Starters of named-parameter packs with the package's setters
+/// (`Cylindrical_named_parameters`, which documents each parameter).
 namespace parameters {
-#define CGAL_CYLINDRICAL_ADD_STARTER(NAME)                                           \
-  template <typename K>                                                              \
-  Cylindrical_named_parameters<K, internal_np::NAME##_t> NAME(const K& k)            \
-  {                                                                                  \
-    return Cylindrical_named_parameters<K, internal_np::NAME##_t>(k);                \
+#define CGAL_CYLINDRICAL_ADD_STARTER(NAME, TAG)                                                 \
+  template <typename K>                                                                         \
+  Cylindrical_named_parameters<K, TAG> NAME(const K& k)                                         \
+  {                                                                                             \
+    return Cylindrical_named_parameters<K, TAG>(k);                                             \
   }
-/// starts a pack with the height `h` of the cylinder of radius 1 (`double`, default 1)
-CGAL_CYLINDRICAL_ADD_STARTER(cylinder_height)
-/// starts a pack with whether the height comes from the conformal modulus of the tube (`bool`, default false); overrides `cylinder_height`
-CGAL_CYLINDRICAL_ADD_STARTER(automatic_cylinder_height)
-/// starts a pack with the edge weights of the linear map (`Cylindrical_weights`, default `Mean_value`)
-CGAL_CYLINDRICAL_ADD_STARTER(cylindrical_weights)
-/// starts a pack with progressive method: a pass over all vertices whenever their count has grown by this factor (`double` > 1, default 1.5)
-CGAL_CYLINDRICAL_ADD_STARTER(refresh_factor)
-/// starts a pack with progressive method: the bound on the final optimization passes (`int`, default 10)
-CGAL_CYLINDRICAL_ADD_STARTER(max_final_sweeps)
-/// starts a pack with called with the fraction done in [0, 1]; returning false cancels with `ERROR_CANCELLED` (`std::function<bool(double)>`)
-CGAL_CYLINDRICAL_ADD_STARTER(progress_callback)
-/// starts a pack with progressive method: check the whole map after every vertex split, for tests (`bool`, default false)
-CGAL_CYLINDRICAL_ADD_STARTER(verify_each_split)
+/// starts a pack with `cylinder_height`: the height `h` of the cylinder of radius 1
+CGAL_CYLINDRICAL_ADD_STARTER(cylinder_height, internal_np::cylinder_height_t)
+/// starts a pack with `automatic_cylinder_height`: whether the height is the tube's conformal modulus
+CGAL_CYLINDRICAL_ADD_STARTER(automatic_cylinder_height, internal_np::automatic_cylinder_height_t)
+/// starts a pack with `cylindrical_weights`: the edge weights of the linear map
+CGAL_CYLINDRICAL_ADD_STARTER(cylindrical_weights, internal_np::cylindrical_weights_t)
+/// starts a pack with `refresh_factor`: the growth of the vertex count between two global passes
+CGAL_CYLINDRICAL_ADD_STARTER(refresh_factor, internal_np::refresh_factor_t)
+/// starts a pack with `max_final_sweeps`: the most passes over all vertices at the end
+CGAL_CYLINDRICAL_ADD_STARTER(max_final_sweeps, internal_np::max_final_sweeps_t)
+/// starts a pack with `progress_callback`: called with the fraction done, returns `false` to cancel
+CGAL_CYLINDRICAL_ADD_STARTER(progress_callback, internal_np::progress_callback_t)
+/// starts a pack with `verify_each_split`: check the whole map after every vertex split
+CGAL_CYLINDRICAL_ADD_STARTER(verify_each_split, internal_np::verify_each_split_t)
+/// starts a pack with CGAL's `vertex_point_map`: the points of the vertices
+CGAL_CYLINDRICAL_ADD_STARTER(vertex_point_map, CGAL::internal_np::vertex_point_t)
 #undef CGAL_CYLINDRICAL_ADD_STARTER
 
 using CGAL::parameters::default_values;

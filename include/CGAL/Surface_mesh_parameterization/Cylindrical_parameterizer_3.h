@@ -6,7 +6,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZER_3_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
-#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_base.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_base.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_parameterization.h>
 
 #include <functional>
@@ -29,24 +29,54 @@ namespace Surface_mesh_parameterization {
 /// \tparam HalfedgeTurnsMap a `ReadWritePropertyMap`, key `halfedge_descriptor`, value
 ///         `int`; by default a dynamic halfedge property of the mesh
 ///
-/// Named parameters: `cylinder_height` (default 1), `automatic_cylinder_height`,
-/// `refresh_factor` (default 1.5), `max_final_sweeps` (default 10), `progress_callback`
-/// (returning false cancels with `ERROR_CANCELLED`), `verify_each_split` (tests).
+/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; a parameterizer
+/// is a value, reusable on any number of meshes (`Cylindrical_parameterizer_base`).
 ///
-/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; the turns and
-/// the report are shared by the copies that function makes.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{cylinder_height}
+///     \cgalParamDescription{the height `h` of the cylinder of radius 1}
+///     \cgalParamType{`double`} \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{automatic_cylinder_height}
+///     \cgalParamDescription{the height from the conformal modulus of the tube, overriding `cylinder_height`}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refresh_factor}
+///     \cgalParamDescription{a pass over all vertices whenever their count has grown by this factor}
+///     \cgalParamType{`double` > 1} \cgalParamDefault{1.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_final_sweeps}
+///     \cgalParamDescription{the most final passes over all vertices}
+///     \cgalParamType{`int` >= 0} \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback}
+///     \cgalParamDescription{called with the fraction done; returning `false` cancels with `ERROR_CANCELLED`}
+///     \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{verify_each_split}
+///     \cgalParamDescription{check the whole map after every vertex split (slow; for tests)}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex points, valid for every mesh the object maps}
+///     \cgalParamType{a `ReadablePropertyMap` from `vertex_descriptor` to a CGAL `Point_3`}
+///     \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class HalfedgeTurnsMap = CGAL::Default>
 class Cylindrical_parameterizer_3
-  : public internal::Cylindrical::Parameterizer_base<Cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
+  : public Cylindrical_parameterizer_base<Cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
                                                       TriangleMesh, HalfedgeTurnsMap>
 {
-  using Base = internal::Cylindrical::Parameterizer_base<Cylindrical_parameterizer_3, TriangleMesh, HalfedgeTurnsMap>;
+  using Base = Cylindrical_parameterizer_base<Cylindrical_parameterizer_3, TriangleMesh, HalfedgeTurnsMap>;
   friend Base;
 
 public:
   using typename Base::Turns_map;
 
-  /// uses the mesh's own dynamic halfedge property for the turns
+  /// writes the turns into a new `Halfedge_turns_map` per run (or fails with
+  /// `ERROR_WRONG_PARAMETER` when `HalfedgeTurnsMap` is another type)
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Cylindrical_parameterizer_3(const NamedParameters& np = parameters::default_values())
     : Base(np)
@@ -60,7 +90,9 @@ public:
                                           std::function<bool(double)>());
   }
 
-  /// writes the turns into `turns`
+  /// writes the turns into `turns` at every run
+  /// \param turns the turns map
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   Cylindrical_parameterizer_3(Turns_map turns, const NamedParameters& np = parameters::default_values())
     : Cylindrical_parameterizer_3(np)

@@ -5,7 +5,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_HARMONIC_CYLINDRICAL_PARAMETERIZER_3_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
-#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parameterizer_base.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_base.h>
 
 
 namespace CGAL {
@@ -24,28 +24,48 @@ namespace Surface_mesh_parameterization {
 /// boundaries, which can fold on meshes with obtuse triangles: such a result is
 /// reported as `ERROR_NO_1_TO_1_MAPPING`, never returned as a success.
 ///
-/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`. Since that
-/// function copies the parameterizer, the turns and the report live in state shared by
-/// all copies: read them from the original object afterwards.
+/// Usable through `CGAL::Surface_mesh_parameterization::parameterize()`; a parameterizer
+/// is a value, reusable on any number of meshes (`Cylindrical_parameterizer_base`).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam HalfedgeTurnsMap a `ReadWritePropertyMap`, key `halfedge_descriptor`, value
 ///         `int`; by default a dynamic halfedge property of the mesh
 ///
-/// Named parameters: `cylinder_height`, `automatic_cylinder_height`, `cylindrical_weights`.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{cylinder_height}
+///     \cgalParamDescription{the height `h` of the cylinder of radius 1}
+///     \cgalParamType{`double`} \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{automatic_cylinder_height}
+///     \cgalParamDescription{the height from the conformal modulus of the tube, overriding
+///       `cylinder_height`; solved with this map's own factorization as preconditioner}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{cylindrical_weights}
+///     \cgalParamDescription{the edge weights}
+///     \cgalParamType{`Cylindrical_weights`} \cgalParamDefault{`Cylindrical_weights::Mean_value`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex points, valid for every mesh the object maps}
+///     \cgalParamType{a `ReadablePropertyMap` from `vertex_descriptor` to a CGAL `Point_3`}
+///     \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class HalfedgeTurnsMap = CGAL::Default>
 class Harmonic_cylindrical_parameterizer_3
-  : public internal::Cylindrical::Parameterizer_base<Harmonic_cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
+  : public Cylindrical_parameterizer_base<Harmonic_cylindrical_parameterizer_3<TriangleMesh, HalfedgeTurnsMap>,
                                                       TriangleMesh, HalfedgeTurnsMap>
 {
-  using Base = internal::Cylindrical::Parameterizer_base<Harmonic_cylindrical_parameterizer_3, TriangleMesh,
+  using Base = Cylindrical_parameterizer_base<Harmonic_cylindrical_parameterizer_3, TriangleMesh,
                                                          HalfedgeTurnsMap>;
   friend Base;
 
 public:
   using typename Base::Turns_map;
 
-  /// uses the mesh's own dynamic halfedge property for the turns
+  /// writes the turns into a new `Halfedge_turns_map` per run (or fails with
+  /// `ERROR_WRONG_PARAMETER` when `HalfedgeTurnsMap` is another type)
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Harmonic_cylindrical_parameterizer_3(const NamedParameters& np = parameters::default_values())
     : Base(np),
@@ -53,7 +73,9 @@ public:
                                                    Cylindrical_weights::Mean_value))
   {}
 
-  /// writes the turns into `turns`
+  /// writes the turns into `turns` at every run
+  /// \param turns the turns map
+  /// \param np the named parameters of the class
   template <class NamedParameters = parameters::Default_named_parameters>
   Harmonic_cylindrical_parameterizer_3(Turns_map turns, const NamedParameters& np = parameters::default_values())
     : Harmonic_cylindrical_parameterizer_3(np)

@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARAMETERIZER_DRIVER_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_report.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
@@ -22,28 +23,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
-
-/// \ingroup PkgCylindricalParameterizationChecks
-/// What the last run of a cylindrical parameterizer did: its code and message, the
-/// height it used, and the wall time of each phase.
-struct Cylindrical_parameterization_report
-{
-  Error_code code = OK;
-  std::string message;
-  double height = 0;
-  std::size_t number_of_vertices = 0;
-  std::size_t number_of_faces = 0;
-  Cylindrical_distortion distortion; ///< of the map written (on success)
-  std::vector<std::pair<std::string, double>> phase_seconds;
-
-  double seconds(const std::string& phase) const
-  {
-    for(const auto& p : phase_seconds)
-      if(p.first == phase)
-        return p.second;
-    return 0;
-  }
-};
 
 namespace internal {
 namespace Cylindrical {
@@ -143,7 +122,7 @@ Error_code run_parameterizer(const TriangleMesh& tm,
     const Cylindrical_map_check check = check_map(mesh, map, opposite);
     timer.end_phase("check");
     if(!check.valid)
-      return fail(report, ERROR_NO_1_TO_1_MAPPING, "result: " + check.first_failure);
+      return fail(report, ERROR_NO_1_TO_1_MAPPING, "result: " + check.message);
     report.distortion = measure_distortion(mesh, map);
     timer.end_phase("measures");
     write_cylindrical_map(view, map, uvmap, turns_map);
@@ -161,15 +140,6 @@ Error_code run_parameterizer(const TriangleMesh& tm,
   report.message = "Success";
   return OK;
 }
-
-/// The state a parameterizer shares with its copies (`SMP::parameterize` takes the
-/// parameterizer by value): the turns map it wrote and the report of its last run.
-template <class TurnsMap>
-struct Shared_run_state
-{
-  std::unique_ptr<TurnsMap> turns;
-  Cylindrical_parameterization_report report;
-};
 
 } // namespace Cylindrical
 } // namespace internal
