@@ -6,6 +6,7 @@
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_HARMONIC_CYLINDRICAL_SOLVER_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_HARMONIC_CYLINDRICAL_SOLVER_H
 
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_weights.h>
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
@@ -23,18 +24,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
-
-/// \ingroup PkgCylindricalParameterizationEnums
-/// Edge weights of the linear cylindrical map.
-enum class Cylindrical_weights
-{
-  /// Floater's mean value weights, symmetrized: always positive, so the map is
-  /// bijective (a Tutte embedding of the annulus with both boundaries on lines).
-  Mean_value,
-  /// Cotangent weights: the discrete conformal map, boundaries free to slide along their
-  /// lines. Negative weights on obtuse meshes can fold; such a result is an error.
-  Cotangent
-};
 
 namespace internal {
 namespace Cylindrical {
