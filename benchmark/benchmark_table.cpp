@@ -94,7 +94,7 @@ Row run_parameterizer(Input& in, const std::string& method, Parameterizer parame
   const auto check = SMP::check_cylindrical_parameterization(in.mesh, in.first, uv, turns, row.height);
   row.valid = check.valid;
   if(!check.valid)
-    row.status = "INVALID: " + check.first_failure;
+    row.status = "INVALID: " + check.message;
   return row;
 }
 

@@ -48,7 +48,7 @@ int main(int argc, char** argv)
   const auto check = SMP::check_cylindrical_parameterization(mesh, border, uv, parameterizer.turns_map(), h);
   const auto d = SMP::measure_cylindrical_distortion(mesh, uv, parameterizer.turns_map(), h);
   std::cout << num_faces(mesh) << " faces on the cylinder of height " << h << ": "
-            << (check.valid ? "valid" : check.first_failure) << ", symmetric stretch " << d.symmetric_stretch
+            << (check.valid ? "valid" : check.message) << ", symmetric stretch " << d.symmetric_stretch
             << ", flipped faces " << d.flipped_faces << "\n";
   return check.valid ? 0 : 1;
 }

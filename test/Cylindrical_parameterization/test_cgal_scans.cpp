@@ -44,7 +44,7 @@ Mapped map_and_check(Mesh& mesh, const char* what)
   EXPECT_EQ(parameterizer.parameterize(mesh, bhd, uv), SMP::OK) << what << ": " << parameterizer.report().message;
   m.height = parameterizer.report().height;
   const auto check = SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, m.height);
-  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
   m.distortion = SMP::measure_cylindrical_distortion(mesh, uv, turns, m.height);
   EXPECT_EQ(m.distortion.flipped_faces, 0u) << what;
   return m;

@@ -89,7 +89,7 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
         mesh, SMP::first_boundary_halfedge(mesh), method, SMP::parameters::cylinder_height(h));
       ASSERT_TRUE(s.planar.produced_map()) << name(shape, method) << ": " << s.planar.message;
       if(method == Method::Mean_value_coordinates)
-        EXPECT_TRUE(s.planar.check.valid) << name(shape, method) << ": " << s.planar.check.first_failure;
+        EXPECT_TRUE(s.planar.check.valid) << name(shape, method) << ": " << s.planar.check.message;
       ASSERT_EQ(s.planar_corner_uv.size(), 3 * num_faces(mesh));
       std::set<int> on_cut(s.cut.begin(), s.cut.end());
       std::map<int, std::set<double>> cut_heights, cut_sides;
@@ -157,9 +157,9 @@ TEST(CutAndGlue, GluedMapPassesTheCheckerWhenFlipFreeAndOptimizationImprovesIt)
         EXPECT_EQ(s.planar.distortion.flipped_faces, 0u) << what << ": Floater's theorem";
       if(s.planar.distortion.flipped_faces == 0)
       {
-        EXPECT_TRUE(s.planar.check.valid) << what << ": " << s.planar.check.first_failure;
+        EXPECT_TRUE(s.planar.check.valid) << what << ": " << s.planar.check.message;
         ASSERT_TRUE(s.optimized.produced_map()) << what << ": " << s.optimized.message;
-        EXPECT_TRUE(s.optimized.check.valid) << what << ": " << s.optimized.check.first_failure;
+        EXPECT_TRUE(s.optimized.check.valid) << what << ": " << s.optimized.check.message;
         EXPECT_EQ(s.optimized.distortion.flipped_faces, 0u) << what;
         EXPECT_LE(s.optimized.distortion.symmetric_stretch, s.planar.distortion.symmetric_stretch) << what;
         EXPECT_LE(s.energy_after_global, s.energy_planar) << what;

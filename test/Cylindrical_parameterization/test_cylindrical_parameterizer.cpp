@@ -57,7 +57,7 @@ void expect_valid(const Mesh& mesh, const Mapped& m, const std::string& what)
   ASSERT_EQ(m.code, SMP::OK) << what << ": " << m.message;
   const auto check =
     SMP::check_cylindrical_parameterization(mesh, SMP::first_boundary_halfedge(mesh), m.uv, m.turns, m.height);
-  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
   EXPECT_EQ(SMP::measure_cylindrical_distortion(mesh, m.uv, m.turns, m.height).flipped_faces, 0u) << what;
 }
 

@@ -111,7 +111,7 @@ std::vector<int> all_faces(const cyl::Tube_mesh& mesh)
 void expect_valid(const cyl::Tube_mesh& mesh, const State& s, double height, const std::string& what)
 {
   const auto check = cyl::check_map(mesh, map_of(mesh, s, height), cyl::corner_opposites(mesh));
-  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
   EXPECT_EQ(check.non_positive_faces, 0u) << what;
 }
 
@@ -349,7 +349,7 @@ TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
   EXPECT_LT(stats.global_energy_after, stats.global_energy_before);
   EXPECT_GE(stats.final_sweeps, 1);
   const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
-  EXPECT_TRUE(check.valid) << check.first_failure;
+  EXPECT_TRUE(check.valid) << check.message;
   const double linear = mean_stretch(mesh, harmonic_state(mesh, height), height);
   EXPECT_LT(cyl::measure_distortion(mesh, map).symmetric_stretch, linear);
 }

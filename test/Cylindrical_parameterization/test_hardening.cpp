@@ -242,7 +242,7 @@ void expect_valid_map(const Mesh& mesh, const Mapped& m, const std::string& what
   ASSERT_EQ(m.code, SMP::OK) << what << ": " << m.message;
   const SMP::Cylindrical_map_check check =
     SMP::check_cylindrical_parameterization(mesh, SMP::first_boundary_halfedge(mesh), m.uv, m.turns, m.height);
-  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
   const auto d = SMP::measure_cylindrical_distortion(mesh, m.uv, m.turns, m.height);
   EXPECT_EQ(d.flipped_faces, 0u) << what;
   EXPECT_TRUE(std::isfinite(d.symmetric_stretch)) << what;

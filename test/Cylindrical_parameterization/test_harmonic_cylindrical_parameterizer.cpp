@@ -73,7 +73,7 @@ TEST(HarmonicCylindricalParameterizer, EveryGeneratedTubeIsBijective)
       ASSERT_EQ(parameterizer.parameterize(t.mesh, bhd, t.uv), SMP::OK)
         << SMP::tube_shape_name(shape) << ": " << parameterizer.report().message;
       const auto check = SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 3.0);
-      EXPECT_TRUE(check.valid) << SMP::tube_shape_name(shape) << ": " << check.first_failure;
+      EXPECT_TRUE(check.valid) << SMP::tube_shape_name(shape) << ": " << check.message;
       EXPECT_EQ(SMP::measure_cylindrical_distortion(t.mesh, t.uv, t.turns, 3.0).flipped_faces, 0u);
     }
 }
@@ -167,7 +167,7 @@ TEST(CylindricalChecker, CatchesBrokenMaps)
   t.turns[opposite(h, t.mesh)] -= 1;
   const auto winding = SMP::check_cylindrical_parameterization(t.mesh, bhd, t.uv, t.turns, 2.0);
   EXPECT_FALSE(winding.valid);
-  EXPECT_NE(winding.first_failure.find("winds"), std::string::npos) << winding.first_failure;
+  EXPECT_NE(winding.message.find("winds"), std::string::npos) << winding.message;
   t.turns[h] -= 1;
   t.turns[opposite(h, t.mesh)] += 1;
 

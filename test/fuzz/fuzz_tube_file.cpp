@@ -145,7 +145,7 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
   const SMP::Cylindrical_map_check check =
     SMP::check_cylindrical_parameterization(mesh, border, uv, turns, report.height);
   if(!check.valid)
-    finding(std::string(method) + " returned OK but the checker says: " + check.first_failure);
+    finding(std::string(method) + " returned OK but the checker says: " + check.message);
 }
 
 } // namespace

@@ -1,5 +1,5 @@
 // The public checker of a map onto the cylinder: it verifies every invariant that makes
-// the map a homeomorphism (DESIGN: positive lifted faces, face and boundary windings,
+// the map a homeomorphism (doc/design.md: positive lifted faces, face and boundary windings,
 // boundary rows, total area h) and reports the first failure in words.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZATION_CHECKER_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_PARAMETERIZATION_CHECKER_H
@@ -23,12 +23,14 @@ namespace Surface_mesh_parameterization {
 /// The outcome of `check_cylindrical_parameterization()`.
 struct Cylindrical_map_check
 {
-  bool valid = true;              ///< all invariants hold
-  std::string first_failure;      ///< empty when valid
+  bool valid = true;                  ///< all invariants hold (also `is_valid()`)
+  std::string message = "valid map";  ///< "valid map", or the first invariant that fails, in words
   std::size_t non_positive_faces = 0; ///< faces whose lifted triangle is not strictly positive
-  double total_area = 0;          ///< sum of the lifted face areas in (u, v) units; h when valid
+  double total_area = 0;              ///< sum of the lifted face areas in (u, v) units; h when valid
 
-  /// same as `valid`
+  /// true when all invariants hold, as `Tube_check_result::is_valid()`
+  bool is_valid() const { return valid; }
+  /// same as `is_valid()`
   explicit operator bool() const { return valid; }
 };
 
@@ -52,14 +54,14 @@ inline int count_non_positive_faces(const Tube_mesh& mesh, const Cylindrical_map
   return count;
 }
 
-/// Checks every invariant of DESIGN.md on the arrays. `opposite` from `corner_opposites`.
+/// Checks every invariant of doc/design.md on the arrays. `opposite` from `corner_opposites`.
 inline Cylindrical_map_check check_map(const Tube_mesh& mesh, const Cylindrical_map& map,
                                        const std::vector<int>& opposite)
 {
   Cylindrical_map_check result;
   auto fail = [&result](const std::string& why) {
     if(result.valid)
-      result.first_failure = why;
+      result.message = why;
     result.valid = false;
   };
   const double h = map.height;

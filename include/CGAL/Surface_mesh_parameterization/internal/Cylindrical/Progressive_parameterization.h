@@ -489,7 +489,7 @@ private:
     }
     const Cylindrical_map_check check = check_map(active, map, corner_opposites(active));
     if(!check.valid)
-      message = check.first_failure;
+      message = check.message;
     return check.valid;
   }
 
