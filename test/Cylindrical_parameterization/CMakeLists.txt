@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB cylindrical_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(cylindrical_tests ${cylindrical_test_sources})
 # OpenImageIO: the EXR writer, and an independent reader of every image the tests write.
-target_link_libraries(cylindrical_tests PRIVATE cylindrical_programs cylindrical_image_io GTest::gtest GTest::gtest_main)
+target_link_libraries(cylindrical_tests PRIVATE cylindrical_tool_support cylindrical_image_io GTest::gtest GTest::gtest_main)
 target_precompile_headers(cylindrical_tests PRIVATE test_precompiled.h)
 target_compile_definitions(cylindrical_tests PRIVATE
   CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
