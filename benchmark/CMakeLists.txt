@@ -2,7 +2,7 @@
 
 # The whole command-line tool at growing sizes, linear and progressive methods.
 add_executable(cylindrical_scaling_benchmark scaling_benchmark.cpp)
-target_link_libraries(cylindrical_scaling_benchmark PRIVATE cylindrical_programs)
+target_link_libraries(cylindrical_scaling_benchmark PRIVATE cylindrical_tool_support)
 target_compile_definitions(cylindrical_scaling_benchmark PRIVATE
   CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
 add_dependencies(cylindrical_scaling_benchmark cylindrical_parameterization)

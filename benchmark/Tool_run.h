@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,16 +26,29 @@ struct Tool_run
   double peak_megabytes = 0;
   std::string json;      // the --stats-json output
 
-  /// A number from the JSON by key ("symmetric_stretch", "total", ...), NaN if absent/null.
+  /// A number from the JSON by key, at any depth ("symmetric_stretch", "total", ...),
+  /// NaN if absent or null.
   double number(const std::string& key) const
   {
-    const std::size_t at = json.find("\"" + key + "\":");
-    if(at == std::string::npos)
+    const nlohmann::json parsed = nlohmann::json::parse(json, nullptr, false);
+    return number_in(parsed, key);
+  }
+
+private:
+  static double number_in(const nlohmann::json& j, const std::string& key)
+  {
+    if(!j.is_object())
       return std::nan("");
-    const char* start = json.c_str() + at + key.size() + 3;
-    char* end = nullptr;
-    const double x = std::strtod(start, &end);
-    return end == start ? std::nan("") : x;
+    const auto it = j.find(key);
+    if(it != j.end())
+      return it->is_number() ? it->get<double>() : std::nan("");
+    for(const auto& child : j)
+    {
+      const double x = number_in(child, key);
+      if(!std::isnan(x))
+        return x;
+    }
+    return std::nan("");
   }
 };
 
