@@ -1,5 +1,5 @@
 // Distortion measures of a map onto the cylinder, computed in the unrolled plane with the
-// surface scaled to the domain's area (DESIGN.md): L2, L-infinity, inverse L2 and
+// surface scaled to the domain's area (doc/design.md): L2, L-infinity, inverse L2 and
 // symmetric stretch, area and angle distortion, and the count of flipped faces.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_DISTORTION_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_DISTORTION_H

@@ -1,5 +1,5 @@
 // Cylindrical geometry images: the surface sampled on a regular Nu x Nv grid of the
-// cylinder (DESIGN.md: sample (i, j) at u = i/(Nu-1), v = h j/(Nv-1), so the last column
+// cylinder (doc/design.md: sample (i, j) at u = i/(Nu-1), v = h j/(Nv-1), so the last column
 // repeats the first and the first and last rows lie on the two boundaries), its normal
 // map, and its remesh as a tube with the seam joined. Nothing here writes files or
 // depends on an image library: the writers are in IO/Geometry_image_files.h.

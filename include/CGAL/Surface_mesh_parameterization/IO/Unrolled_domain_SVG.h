@@ -1,6 +1,6 @@
 // A picture of a map onto the cylinder: the unrolled strip (x = 2 pi u, y = v) with every
 // lifted face drawn and coloured by its symmetric stretch, the energy the package
-// minimizes (1 for an isometry, DESIGN.md). Faces across the seam appear at both ends,
+// minimizes (1 for an isometry, doc/design.md). Faces across the seam appear at both ends,
 // clipped to the strip. Plain SVG, no library: any browser or rsvg-convert shows it.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_UNROLLED_DOMAIN_SVG_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_UNROLLED_DOMAIN_SVG_H

@@ -1,5 +1,5 @@
-// The local optimization of one vertex inside its lifted 1-ring (DESIGN.md, "The
-// algorithm", step 4): minimize the sum of the symmetric stretch energies of the ring's
+// The local optimization of one vertex inside its lifted 1-ring (doc/design.md, "The progressive
+// method", step 4): minimize the sum of the symmetric stretch energies of the ring's
 // faces over the position of the centre, which never leaves the kernel. This is the hot
 // loop of the progressive parameterizer, so one call allocates nothing once its object
 // has seen a ring of that degree, and a step costs a few dozen flops per face.

@@ -1,5 +1,5 @@
-// The kernel of the lifted 1-ring of a vertex, and a point in it (DESIGN.md, "The
-// algorithm", step 3). The ring is a star-shaped polygon of the unrolled plane
+// The kernel of the lifted 1-ring of a vertex, and a point in it (doc/design.md, "The progressive
+// method", step 3). The ring is a star-shaped polygon of the unrolled plane
 // x = 2πu, y = v; its kernel, the set of positions of the centre for which every ring
 // triangle is positively oriented, is the intersection of the open half-planes to the
 // left of the ring edges. It is clipped in floating point first; the chosen point is

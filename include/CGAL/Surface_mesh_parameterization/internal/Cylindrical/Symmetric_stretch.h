@@ -1,6 +1,6 @@
 // The symmetric stretch energy of one face as a function of one free corner, with its
 // exact gradient and Hessian: the objective of the local optimization of a vertex
-// (DESIGN.md, "The algorithm", step 4). Everything lives in the unrolled plane
+// (doc/design.md, "The progressive method", step 4). Everything lives in the unrolled plane
 // x = 2πu, y = v. The Jacobian of the affine map parameter -> surface is computed once,
 // by `scaled_jacobian_of_edges`, and both the plain face energy and the free-corner
 // energy are built on it.
