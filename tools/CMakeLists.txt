@@ -9,8 +9,9 @@ add_library(cylindrical_tool_support INTERFACE)
 target_link_libraries(cylindrical_tool_support INTERFACE cylindrical_programs Boost::program_options
                       nlohmann_json::nlohmann_json)
 
+# VTK (when found): .vtp and .vtk inputs and .vtp outputs; only the tool links it.
 add_executable(cylindrical_parameterization cylindrical_parameterization.cpp)
-target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_tool_support ${CMAKE_DL_LIBS})
+target_link_libraries(cylindrical_parameterization PRIVATE cylindrical_tool_support cylindrical_vtk ${CMAKE_DL_LIBS})
 
 add_executable(generate_tube generate_tube.cpp)
 target_link_libraries(generate_tube PRIVATE cylindrical_programs)

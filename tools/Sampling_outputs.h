@@ -1,5 +1,6 @@
 // The sampling outputs of the command-line tool: the geometry image (PFM, normal map and
-// false-colour PNG), its remesh, and the iso-line texture set (PNG, MTL, textured OBJ).
+// false-colour PNG), the input's arrays on the same grid (P_NAME.pfm), its remesh, and
+// the iso-line texture set (PNG, MTL, textured OBJ).
 // `prepare_sampling_outputs` checks the options and the output paths before any work;
 // `write_sampling_outputs` computes and writes everything through IO::Atomic_output_file,
 // committing the files only once all of them are written.
@@ -8,11 +9,14 @@
 
 #include "Command_line_options.h"
 
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_attribute_image.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_geometry_image.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_point_location.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Attribute_image_files.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Geometry_image_files.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Iso_line_texture.h>
+#include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 
 #include <CGAL/boost/graph/IO/OBJ.h>
 #include <CGAL/boost/graph/IO/OFF.h>
@@ -33,6 +37,7 @@ struct Sampling_plan
   std::string pfm, normals_png, positions_png;
   std::string remesh;
   std::string textured_obj, mtl, texture_png;
+  std::vector<std::pair<std::string, std::string>> attribute_pfms; ///< (array name, P_NAME.pfm)
 
   std::vector<std::string> files() const
   {
@@ -40,6 +45,8 @@ struct Sampling_plan
     for(const std::string* f : {&pfm, &normals_png, &positions_png, &remesh, &textured_obj, &mtl, &texture_png})
       if(!f->empty())
         all.push_back(*f);
+    for(const auto& a : attribute_pfms)
+      all.push_back(a.second);
     return all;
   }
 };
@@ -101,11 +108,19 @@ inline std::string make_sampling_plan(const Command_line_options& o, Sampling_pl
       return "--remesh needs at least 4 columns in --geometry-image (3 vertices per ring)";
     plan.remesh = o.remesh;
   }
+  if(!o.attributes.empty() && o.geometry_image_output.empty())
+    return "--attribute needs --geometry-image-output P (it writes P_NAME.pfm)";
   if(!o.geometry_image_output.empty())
   {
     plan.pfm = o.geometry_image_output + ".pfm";
     plan.normals_png = o.geometry_image_output + "_normals.png";
     plan.positions_png = o.geometry_image_output + "_positions.png";
+    for(const std::string& name : o.attributes)
+    {
+      if(name.empty() || name.find('/') != std::string::npos)
+        return "--attribute '" + name + "': an array name cannot be empty or hold '/' (it names a file)";
+      plan.attribute_pfms.emplace_back(name, o.geometry_image_output + "_" + name + ".pfm");
+    }
   }
   if(o.texture)
   {
@@ -146,9 +161,12 @@ inline std::string prepare_sampling_outputs(const Command_line_options& options)
 /// are written to temporaries and renamed into place once all are complete. Returns an
 /// error message, or an empty string on success (also when nothing was asked for).
 /// \tparam Mesh a `CGAL::Surface_mesh` or another `MutableFaceGraph` with internal points
+/// `attributes`: the input's arrays (in the mesh's vertex order), of which `--attribute`
+/// picks the ones to sample; `check_attribute_options()` has checked the names.
 template <class Mesh, class UVMap, class TurnsMap>
 std::string write_sampling_outputs(const Command_line_options& options, const Mesh& mesh, UVMap uvmap,
-                                   TurnsMap turns, double height)
+                                   TurnsMap turns, double height,
+                                   const std::vector<CGAL::Surface_mesh_parameterization::IO::Vertex_attribute>& attributes = {})
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   using File = SMP::IO::Atomic_output_file;
@@ -189,6 +207,14 @@ std::string write_sampling_outputs(const Command_line_options& options, const Me
       return SMP::IO::write_normal_map_PNG(os, image, SMP::geometry_image_normals(image));
     });
     write(plan.positions_png, [&](std::ostream& os) { return SMP::IO::write_geometry_image_PNG(os, image); });
+    for(const auto& a : plan.attribute_pfms)
+      write(a.second, [&](std::ostream& os) {
+        const auto* attribute = SMP::IO::find_vertex_attribute(attributes, a.first);
+        return attribute != nullptr &&
+               SMP::IO::write_attribute_image_PFM(
+                 os, SMP::make_cylindrical_attribute_image(mesh, locator, SMP::IO::make_vertex_attribute_map(mesh, *attribute),
+                                                           plan.nu, plan.nv));
+      });
     write(plan.remesh, [&](std::ostream& os) {
       Mesh remeshed;
       SMP::geometry_image_to_mesh(image, remeshed);
@@ -220,6 +246,25 @@ std::string write_sampling_outputs(const Command_line_options& options, const Me
   for(auto& f : files)
     if(!f->commit())
       return "writing '" + f->path() + "' failed";
+  return "";
+}
+
+/// Checks the `--attribute` names against the input's arrays: each must exist and have 1
+/// or 3 components (what a PFM holds). Returns what is wrong, or an empty string.
+inline std::string check_attribute_options(const Command_line_options& options,
+                                           const std::vector<CGAL::Surface_mesh_parameterization::IO::Vertex_attribute>& attributes)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  for(const std::string& name : options.attributes)
+  {
+    const auto* a = SMP::IO::find_vertex_attribute(attributes, name);
+    if(a == nullptr)
+      return "--attribute " + name + ": '" + options.input + "' has no per-vertex array of that name (its arrays: " +
+             SMP::IO::vertex_attribute_names(attributes) + ")";
+    if(a->components != 1 && a->components != 3)
+      return "--attribute " + name + ": the array has " + std::to_string(a->components) +
+             " components; a PFM image holds 1 (a scalar) or 3 (a 3-vector)";
+  }
   return "";
 }
 
