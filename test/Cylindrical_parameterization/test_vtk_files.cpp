@@ -223,7 +223,10 @@ TEST(VTKFiles, VtpAndPlyOutputsAreReadBackByVTK)
   const Map m = harmonic_map(read);
   std::string error;
   const std::string vtp = scratch("star_cyl.vtp"), ply = scratch("star_cyl.ply");
-  ASSERT_TRUE(SMP::IO::write_cylindrical_VTP(vtp, read, m.uv, m.turns, m.height, attributes, error)) << error;
+  {
+    std::ofstream out(vtp, std::ios::binary);
+    ASSERT_TRUE(SMP::IO::write_cylindrical_VTP(out, read, m.uv, m.turns, m.height, attributes, error)) << error;
+  }
   {
     std::ofstream out(ply, std::ios::binary);
     ASSERT_TRUE(SMP::IO::write_cylindrical_PLY(out, read, m.uv, m.turns, m.height, attributes));

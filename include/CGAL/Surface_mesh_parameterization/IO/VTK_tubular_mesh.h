@@ -9,7 +9,6 @@
 
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
-#include <CGAL/Surface_mesh_parameterization/IO/Atomic_output_file.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
@@ -25,6 +24,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -38,6 +38,7 @@
 #include <fstream>
 #include <mutex>
 #include <new>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -102,18 +103,24 @@ public:
   }
 };
 
-/// While alive, every VTK message goes to `collector` (the output window is global:
-/// one capture at a time, so parallel reads take turns).
+/// While alive, every VTK message goes to `collector`, and VTK's logger (which prints
+/// each error to stderr besides the output window) is silenced. Both are global: one
+/// capture at a time, so parallel reads take turns.
 class VTK_message_capture
 {
 public:
   VTK_message_capture()
     : m_lock(mutex()), m_previous(vtkOutputWindow::GetInstance()),
-      collector(vtkSmartPointer<VTK_message_collector>::New())
+      m_verbosity(vtkLogger::GetCurrentVerbosityCutoff()), collector(vtkSmartPointer<VTK_message_collector>::New())
   {
     vtkOutputWindow::SetInstance(collector);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   }
-  ~VTK_message_capture() { vtkOutputWindow::SetInstance(m_previous); }
+  ~VTK_message_capture()
+  {
+    vtkLogger::SetStderrVerbosity(m_verbosity);
+    vtkOutputWindow::SetInstance(m_previous);
+  }
   VTK_message_capture(const VTK_message_capture&) = delete;
   VTK_message_capture& operator=(const VTK_message_capture&) = delete;
 
@@ -133,6 +140,7 @@ private:
   }
   std::lock_guard<std::mutex> m_lock;
   vtkSmartPointer<vtkOutputWindow> m_previous;
+  vtkLogger::Verbosity m_verbosity;
 
 public:
   vtkSmartPointer<VTK_message_collector> collector;
@@ -329,15 +337,15 @@ Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh
 /// \ingroup PkgCylindricalParameterizationIO
 ///
 /// \brief writes the map `(uvmap, turns_map)` of `tm` onto the cylinder of height
-/// `height` to `path` as VTK XML PolyData (binary, appended, zlib-compressed), published
-/// whole or not at all. Point data: `u`, `v`, `uv` (the two as the active texture
+/// `height` to `os` (opened in binary mode) as VTK XML PolyData (binary, appended,
+/// zlib-compressed, as ParaView writes it). Point data: `u`, `v`, `uv` (the two as the active texture
 /// coordinates) and every array of `attributes`; cell data: `turns` and `corner_u` (per
 /// face corner, in the order `source(halfedge(f))`, `target(halfedge(f))`,
 /// `target(next(halfedge(f)))`: the turns of the halfedge leaving the corner and the
 /// corner's lifted `u`) and `symmetric_stretch`; field data: `cylinder_height`.
-/// \return false, with the reason in `error`, when the file cannot be written
+/// \return false, with the reason in `error`, when VTK cannot encode it or `os` fails
 template <class TriangleMesh, class VertexUVMap, class HalfedgeTurnsMap>
-bool write_cylindrical_VTP(const std::string& path, const TriangleMesh& tm, VertexUVMap uvmap,
+bool write_cylindrical_VTP(std::ostream& os, const TriangleMesh& tm, VertexUVMap uvmap,
                            HalfedgeTurnsMap turns_map, double height, const std::vector<Vertex_attribute>& attributes,
                            std::string& error)
 {
@@ -441,16 +449,10 @@ bool write_cylindrical_VTP(const std::string& path, const TriangleMesh& tm, Vert
     }
     text = writer->GetOutputString();
   }
-  Atomic_output_file file(path, std::ios::out | std::ios::binary);
-  if(!file.is_open())
+  os.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if(!os.good())
   {
-    error = "cannot create '" + path + "'";
-    return false;
-  }
-  file.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
-  if(!file.commit())
-  {
-    error = "cannot write '" + path + "'";
+    error = "writing the map failed";
     return false;
   }
   return true;
