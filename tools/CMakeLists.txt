@@ -19,3 +19,9 @@ target_link_libraries(generate_tube PRIVATE cylindrical_programs)
 # The pictures of the manual's sampling section (doc/figures/).
 add_executable(sampling_pictures sampling_pictures.cpp)
 target_link_libraries(sampling_pictures PRIVATE cylindrical_programs)
+
+# The picture of the manual's worked example of a map that carries an array.
+if(CYLINDRICAL_HAVE_VTK)
+  add_executable(vessel_pictures vessel_pictures.cpp)
+  target_link_libraries(vessel_pictures PRIVATE cylindrical_programs cylindrical_vtk)
+endif()
