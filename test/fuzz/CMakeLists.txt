@@ -17,7 +17,7 @@ set_tests_properties(fuzz_tube_file_bounded PROPERTIES TIMEOUT 600)
 
 # Regenerates corpus/ (not run by the build: the corpus is committed).
 add_executable(fuzz_make_seed_corpus EXCLUDE_FROM_ALL make_seed_corpus.cpp)
-target_link_libraries(fuzz_make_seed_corpus PRIVATE cylindrical_programs)
+target_link_libraries(fuzz_make_seed_corpus PRIVATE cylindrical_programs cylindrical_vtk)
 
 if(CYLINDRICAL_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

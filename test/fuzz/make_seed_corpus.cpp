@@ -1,9 +1,16 @@
 // Writes the seed corpus of the fuzz target (test/fuzz/corpus/): small valid tubes of
 // several shapes and in every format the reader knows, one file per broken input of the
-// tests, the repairable tube, and a few broken files. Every file stays under 20 KB.
+// tests, the repairable tube, and a few broken files (VTK ones too, when built with VTK).
+// Every file stays under 20 KB.
 // Run once and commit the output; re-run when the broken inputs change:
 //   fuzz_make_seed_corpus test/fuzz/corpus
 #include "../Cylindrical_parameterization/broken_inputs.h"
+#ifdef CGAL_CYLINDRICAL_HAVE_VTK
+#include "../Cylindrical_parameterization/vtk_test_files.h"
+
+#include <CGAL/Surface_mesh.h>
+#include <vtkPolyDataWriter.h>
+#endif
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
@@ -39,7 +46,7 @@ void write_off(const std::string& name, const TS::Polygon_soup& soup, int precis
   }
 }
 
-void write_text(const std::string& name, const std::string& text)
+void write_seed_text(const std::string& name, const std::string& text)
 {
   std::ofstream(folder + "/" + name, std::ios::binary) << text;
 }
@@ -113,12 +120,24 @@ int main(int argc, char** argv)
   write_off("broken_duplicate_face.off", duplicate, 8);
 
   // broken files
-  write_text("broken_truncated.off", "OFF\n8 8 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n1 0 1\n0 1 1\n");
-  write_text("broken_huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  write_text("broken_huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1500000000 0 1 2\n");
-  write_text("broken_infinite.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n");
-  write_text("broken_huge_count.ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+  write_seed_text("broken_truncated.off", "OFF\n8 8 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n1 0 1\n0 1 1\n");
+  write_seed_text("broken_huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write_seed_text("broken_huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1500000000 0 1 2\n");
+  write_seed_text("broken_infinite.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n");
+  write_seed_text("broken_huge_count.ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
                                       "property float y\nproperty float z\nelement face 1\n"
                                       "property list uchar int vertex_indices\nend_header\n0 0 0\n");
+#ifdef CGAL_CYLINDRICAL_HAVE_VTK
+  // VTK files with point data: valid ones (appended zlib as VMTK writes, and legacy),
+  // and one per defect the VTK reader refuses
+  CGAL::Surface_mesh<Point> small;
+  SMP::make_tube(SMP::Tube_shape::Straight, 6, 3, small);
+  write_vtp(polydata_of(small), folder + "/valid_straight_6x3_appended_zlib.vtp");
+  auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+  legacy->SetInputData(polydata_of(small));
+  legacy->SetFileName((folder + "/valid_straight_6x3_legacy.vtk").c_str());
+  legacy->Write();
+  write_broken_vtk_files(small, folder);
+#endif
   return 0;
 }
