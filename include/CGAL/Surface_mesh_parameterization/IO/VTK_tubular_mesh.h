@@ -35,6 +35,9 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <iterator>
 #include <fstream>
 #include <mutex>
 #include <new>
@@ -146,6 +149,77 @@ public:
   vtkSmartPointer<VTK_message_collector> collector;
 };
 
+/// Checks the block headers of the raw appended data of a `.vtp` before VTK reads it:
+/// a corrupt header can make VTK allocate gigabytes and take minutes. Each array's
+/// header must fit in the file, its compressed blocks too, and what they expand to must
+/// be at most 10000 times their size (zlib expands 1032 times at most, LZMA less than
+/// 7000). Returns what is wrong, or an empty string (also for other encodings).
+inline std::string check_vtp_appended_blocks(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t appended = text.find("<AppendedData");
+  if(appended == std::string::npos)
+    return "";
+  const std::size_t tag_end = text.find('>', appended);
+  if(tag_end == std::string::npos || text.compare(appended, tag_end - appended, "<AppendedData encoding=\"raw\"") != 0)
+    return "";
+  const std::size_t underscore = text.find('_', tag_end);
+  if(underscore == std::string::npos)
+    return "the appended data has no '_' marker";
+  const std::size_t data = underscore + 1, size = text.size();
+  const std::string head = text.substr(0, appended);
+  const std::size_t word = head.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+  const bool compressed = head.find("compressor=\"") != std::string::npos;
+  auto read_word = [&](std::size_t at, std::uint64_t& value) {
+    if(at > size || size - at < word)
+      return false;
+    value = 0;
+    for(std::size_t b = 0; b < word; ++b) // the files are little-endian ("LittleEndian")
+      value |= static_cast<std::uint64_t>(static_cast<unsigned char>(text[at + b])) << (8 * b);
+    return true;
+  };
+  for(std::size_t a = head.find("<DataArray"); a != std::string::npos; a = head.find("<DataArray", a + 1))
+  {
+    const std::size_t end = head.find('>', a);
+    const std::string element = head.substr(a, end == std::string::npos ? std::string::npos : end - a);
+    const std::size_t o = element.find("offset=\"");
+    if(element.find("format=\"appended\"") == std::string::npos || o == std::string::npos)
+      continue;
+    const std::uint64_t offset = std::strtoull(element.c_str() + o + 8, nullptr, 10);
+    const std::string name = element.find("Name=\"") != std::string::npos
+                               ? element.substr(element.find("Name=\"") + 6,
+                                                element.find('"', element.find("Name=\"") + 6) - element.find("Name=\"") - 6)
+                               : std::string("?");
+    const std::string corrupt = "corrupt compression header of array '" + name + "'";
+    if(offset > size - data)
+      return "array '" + name + "' starts past the end of the file (truncated?)";
+    const std::size_t at = data + static_cast<std::size_t>(offset);
+    std::uint64_t blocks = 0, block_size = 0, last_size = 0;
+    if(!compressed)
+    {
+      if(!read_word(at, blocks) || blocks > size - at - word)
+        return "array '" + name + "' holds more bytes than the file (truncated?)";
+      continue;
+    }
+    if(!read_word(at, blocks) || !read_word(at + word, block_size) || !read_word(at + 2 * word, last_size) ||
+       blocks > (size - at) / word || last_size > block_size)
+      return corrupt;
+    std::uint64_t packed = 0;
+    for(std::uint64_t b = 0; b < blocks; ++b)
+    {
+      std::uint64_t n = 0;
+      if(!read_word(at + (3 + b) * word, n) || n > size)
+        return corrupt;
+      packed += n;
+    }
+    const std::uint64_t unpacked = blocks == 0 ? 0 : (blocks - 1) * block_size + (last_size == 0 ? block_size : last_size);
+    if(packed > size || unpacked > 10000 * packed + 65536)
+      return corrupt;
+  }
+  return "";
+}
+
 } // namespace Cylindrical
 } // namespace internal
 namespace IO {
@@ -193,6 +267,12 @@ Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh
     return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
                 "cannot read '" + path + "' as VTK PolyData: the extension must be .vtp or .vtk");
 
+  if(ext == "vtp")
+  {
+    const std::string problem = cyl::check_vtp_appended_blocks(path);
+    if(!problem.empty())
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "cannot read '" + path + "': " + problem);
+  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   try
