@@ -19,11 +19,13 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Optimal_height.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -47,6 +49,19 @@ struct Progressive_options
   /// on large meshes a Newton step costs more than all the rest (1M faces: 12 s, 1.6 GB).
   int max_global_iterations = 30;
   int global_vertex_limit = 8000;
+  /// Find the height too (Optimal_height.h): the height the caller sets is only the
+  /// start; before every global pass, between rounds of the global optimizer and before
+  /// every final sweep, h becomes the exact minimizer of the stretch of the current map.
+  bool optimize_height = false;
+  /// h moves by less than this fraction: settled
+  double height_tolerance = 1e-3;
+  /// the level where the height is settled: the first with more than this many vertices
+  /// (or the final mesh, if smaller) gets rounds of the global optimizer, each followed
+  /// by a secant step on h, `max_height_rounds` at most
+  int height_settle_vertices = 1000;
+  int max_height_rounds = 8;
+  /// rounds of the global optimizer, with the height, on its level (if not the one above)
+  int max_fine_height_rounds = 1;
   /// check the whole map after every split (quadratic: for tests)
   bool verify_each_split = false;
   /// fraction done in [0, 1]; returning false cancels
@@ -62,10 +77,16 @@ struct Progressive_statistics
   double global_energy_before = 0, global_energy_after = 0, seconds_global = 0;
   bool reached_prism = false;
   std::size_t exact_placements = 0;
+  /// optimize_height: the heights set, in order (the first is the start), and the
+  /// rounds of the global optimizer
+  std::vector<double> heights;
+  int global_rounds = 0;
 };
 
 class Progressive_parameterization
 {
+  using Clock = std::chrono::steady_clock;
+
 public:
   Progressive_parameterization(const Tube_mesh& mesh, const Progressive_options& options)
     : m_mesh(mesh), m_options(options)
@@ -76,6 +97,7 @@ public:
   Error_code run(Cylindrical_map& map, std::string& message, PhaseCallback end_phase)
   {
     m_height = map.height;
+    m_statistics.heights.assign(1, m_height);
     const int nv = m_mesh.number_of_vertices();
     m_u.assign(nv, 0.0);
     m_v.assign(nv, 0.0);
@@ -95,7 +117,7 @@ public:
 
     const std::size_t splits = m_pm.splits.size();
     std::size_t vertices_at_last_pass = m_pm.base_vertices.size();
-    bool optimized_globally = false;
+    bool optimized_globally = false, height_settled = !m_options.optimize_height;
     for(std::size_t i = 0; i < splits; ++i)
     {
       const Vertex_split& s = m_replay->apply_next_split();
@@ -110,13 +132,19 @@ public:
       const std::size_t active = m_replay->number_of_active_vertices();
       if(active > m_options.refresh_factor * vertices_at_last_pass)
       {
+        update_height();
         global_pass();
         ++m_statistics.global_passes;
         vertices_at_last_pass = active;
       }
+      if(!height_settled && active > static_cast<std::size_t>(m_options.height_settle_vertices))
+      {
+        optimize_globally(m_options.max_height_rounds);
+        height_settled = true;
+      }
       if(!optimized_globally && active > static_cast<std::size_t>(m_options.global_vertex_limit))
       {
-        optimize_globally();
+        optimize_globally(m_options.max_fine_height_rounds);
         optimized_globally = true;
       }
       if(m_options.verify_each_split && !verify(message))
@@ -133,21 +161,26 @@ public:
     int sweeps = m_options.max_final_sweeps;
     if(!optimized_globally && m_options.max_global_iterations > 0)
     {
-      optimize_globally();
+      optimize_globally(height_settled ? m_options.max_fine_height_rounds : m_options.max_height_rounds);
       sweeps = std::min(sweeps, 1);
     }
     double energy = total_energy();
     for(int sweep = 0; sweep < sweeps; ++sweep)
     {
+      // with the height free, a sweep after h moved by more than the tolerance is not the last
+      const double height_change = update_height();
+      if(height_change > 0)
+        energy = total_energy();
       const double decrease = global_pass();
       ++m_statistics.final_sweeps;
       if(!report_progress(0.9 + 0.1 * double(sweep + 1) / sweeps))
         return cancelled(message);
-      if(!(decrease > m_options.final_tolerance * energy))
+      if(!(decrease > m_options.final_tolerance * energy) && !(height_change > m_options.height_tolerance))
         break;
       energy -= decrease;
     }
     end_phase("final_passes");
+    map.height = m_height;
     write_map(map);
     return OK;
   }
@@ -232,11 +265,104 @@ private:
     return decrease;
   }
 
-  /// Newton's method on all active vertices at once (Global_stretch_optimizer.h).
-  void optimize_globally()
+  /// Newton's method on all active vertices at once (Global_stretch_optimizer.h); with the
+  /// height free, `rounds` rounds at most, each followed by a step on h.
+  ///
+  /// The map optimal at h has its own best height g(h) (the exact minimizer of
+  /// Optimal_height.h), and the height sought is the fixed point h = g(h). Plain
+  /// alternation h <- g(h) converges only linearly (on real scans it closes about half
+  /// the gap per round), so after the first round each step is a secant step on
+  /// log g(h) - log h, clamped to a factor of 4; the last round's map is then
+  /// followed by the exact minimizer, which never raises the stretch.
+  void optimize_globally(int rounds)
   {
     if(m_options.max_global_iterations <= 0)
       return;
+    if(!m_options.optimize_height)
+      rounds = 1;
+    const Clock::time_point start = Clock::now();
+    int iterations = 0;
+    double previous_log_h = 0, previous_residual = 0;
+    for(int round = 0; round < rounds; ++round)
+    {
+      optimize_globally_at_height();
+      iterations += m_statistics.global_iterations;
+      ++m_statistics.global_rounds;
+      if(!m_options.optimize_height)
+        break;
+      const double log_h = std::log(m_height), best = active_best_height();
+      const double residual = std::log(best) - log_h;
+      if(!(std::abs(residual) > std::log1p(m_options.height_tolerance)) || round + 1 == rounds)
+        break;
+      double step = residual;
+      if(round > 0 && residual != previous_residual)
+        step = -residual * (log_h - previous_log_h) / (residual - previous_residual);
+      step = std::max(-std::log(4.0), std::min(std::log(4.0), step));
+      previous_log_h = log_h;
+      previous_residual = residual;
+      set_height(std::exp(log_h + step));
+    }
+    update_height();
+    m_statistics.global_iterations = iterations;
+    m_statistics.seconds_global = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  /// Sets the height to the minimizer of the stretch of the current map (its u and
+  /// v / h fixed), rescaling v. Returns the relative change; 0 when the height is fixed.
+  double update_height()
+  {
+    if(!m_options.optimize_height)
+      return 0;
+    const double h = active_best_height();
+    const double change = std::abs(h / m_height - 1);
+    set_height(h);
+    return change;
+  }
+
+  /// The exact minimizer of the stretch of the current map (active faces) over h.
+  double active_best_height()
+  {
+    m_area = active_surface_area();
+    Height_stretch_model model(m_height, m_area);
+    const double period = Cylinder_domain_traits::unrolled_period();
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+    {
+      if(!m_replay->is_active_face(static_cast<int>(f)))
+        continue;
+      const Triangle& t = m_replay->face(static_cast<int>(f));
+      Vec2 p[3];
+      for(int i = 0; i < 3; ++i)
+        p[i] = {period * lifted_u(static_cast<int>(f), i), m_v[t[i]]};
+      if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
+        return m_height; // not expected (the map is fold-free); keep the height
+    }
+    const double h = model.best_height();
+    return (h > 0 && std::isfinite(h)) ? h : m_height;
+  }
+
+  /// Rescales v to the height `h`; the boundaries exactly on 0 and h.
+  void set_height(double h)
+  {
+    if(h == m_height)
+      return;
+    const double ratio = h / m_height;
+    for(int vertex = 0; vertex < m_mesh.number_of_vertices(); ++vertex)
+    {
+      if(m_mesh.boundary[vertex] == FIRST_BOUNDARY)
+        m_v[vertex] = 0;
+      else if(m_mesh.boundary[vertex] == SECOND_BOUNDARY)
+        m_v[vertex] = h;
+      else
+        m_v[vertex] *= ratio;
+    }
+    m_height = h;
+    m_scale = surface_scale(m_area, m_height);
+    m_statistics.heights.push_back(h);
+  }
+
+  /// One run of the global optimizer at the current height.
+  void optimize_globally_at_height()
+  {
     m_area = active_surface_area();
     m_scale = surface_scale(m_area, m_height);
     std::vector<int> faces;
@@ -250,7 +376,8 @@ private:
       minimize_symmetric_stretch(m_mesh, m_replay->faces(), faces, m_scale, m_u, m_v, m_offset, options);
     m_statistics.global_vertices = m_replay->number_of_active_vertices();
     m_statistics.global_iterations = r.iterations;
-    m_statistics.global_energy_before = r.energy_before;
+    if(m_statistics.global_rounds == 0)
+      m_statistics.global_energy_before = r.energy_before;
     m_statistics.global_energy_after = r.energy_after;
     m_statistics.seconds_global = r.seconds;
   }
