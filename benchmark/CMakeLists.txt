@@ -22,3 +22,10 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no microbenchmarks")
 endif()
+
+# The stretch-optimal height against the automatic one, the tool side by side on real scans.
+add_executable(cylindrical_height_benchmark height_benchmark.cpp)
+target_link_libraries(cylindrical_height_benchmark PRIVATE cylindrical_programs)
+target_compile_definitions(cylindrical_height_benchmark PRIVATE
+  CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
+add_dependencies(cylindrical_height_benchmark cylindrical_parameterization)
