@@ -18,6 +18,7 @@ struct Command_line_options
   std::string weights = "mean-value";
   double height = 1.0;
   bool automatic_height = false;
+  bool optimal_height = true;    // the default: each method's best height
   double refresh_factor = 1.5;
   std::string stats_json;
   std::string geometry_image;    // "NUxNV"
@@ -44,8 +45,9 @@ inline po::options_description visible_options(Command_line_options& o, std::str
      "the stretch-minimizing method (default) or the linear map")
     ("weights", po::value(&o.weights)->value_name("mean-value|cotangent"),
      "weights of the harmonic method (default mean-value)")
-    ("height", po::value(&height)->value_name("H|auto"),
-     "cylinder height for radius 1, or the conformal modulus (default 1)")
+    ("height", po::value(&height)->value_name("H|auto|optimal"),
+     "cylinder height for radius 1, the conformal modulus, or the method's best: the height of "
+     "least stretch (progressive), the conformal modulus (harmonic) (default optimal)")
     ("refresh-factor", po::value(&o.refresh_factor)->value_name("F"),
      "progressive: a global pass when the vertex count grows by F (default 1.5)")
     ("stats-json", po::value(&o.stats_json)->value_name("FILE"),
@@ -141,9 +143,13 @@ inline std::string parse_command_line(int argc, char** argv, Command_line_option
   if(o.weights != "mean-value" && o.weights != "cotangent")
     return "unknown weights '" + o.weights + "' (mean-value or cotangent)";
   if(height == "auto")
-    o.automatic_height = true;
-  else if(!height.empty() && (!command_line_internal::positive_number(height, o.height) || o.height > 1e12))
-    return "--height takes a positive number or 'auto', not '" + height + "'";
+    o.automatic_height = true, o.optimal_height = false;
+  else if(height == "optimal" || height.empty())
+    o.optimal_height = true;
+  else if(!command_line_internal::positive_number(height, o.height) || o.height > 1e12)
+    return "--height takes a positive number, 'auto' or 'optimal', not '" + height + "'";
+  else
+    o.optimal_height = false;
   if(!(o.refresh_factor > 1) || o.refresh_factor > 1e6)
     return "--refresh-factor takes a number greater than 1";
   if(!threads.empty() && !command_line_internal::whole_number(threads, 1, 1024, o.threads))

@@ -4,6 +4,7 @@
 #define CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_report.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,11 +18,30 @@ struct Run_summary
   std::string input, method, solver;
   double height = 0;
   bool automatic_height = false;
+  CGAL::Surface_mesh_parameterization::Cylinder_height_mode height_mode =
+    CGAL::Surface_mesh_parameterization::Cylinder_height_mode::Fixed;
   int solver_threads = 1;
   std::size_t vertices = 0, faces = 0, repaired_edges = 0;
   CGAL::Surface_mesh_parameterization::Cylindrical_distortion distortion;
   std::vector<std::pair<std::string, double>> seconds;
 };
+
+// "fixed", "conformal" or "optimal": how the height was chosen.
+inline const char* height_mode_name(CGAL::Surface_mesh_parameterization::Cylinder_height_mode mode)
+{
+  using Mode = CGAL::Surface_mesh_parameterization::Cylinder_height_mode;
+  return mode == Mode::Optimal ? "optimal" : (mode == Mode::Conformal ? "conformal" : "fixed");
+}
+
+// The summary line's words for it: the optimal height is found only by the progressive method.
+inline std::string height_mode_description(CGAL::Surface_mesh_parameterization::Cylinder_height_mode mode,
+                                           const std::string& method)
+{
+  using Mode = CGAL::Surface_mesh_parameterization::Cylinder_height_mode;
+  if(mode == Mode::Optimal)
+    return method == "harmonic" ? "optimal: the conformal modulus" : "optimal: found, least stretch";
+  return mode == Mode::Conformal ? "the conformal modulus" : "fixed";
+}
 
 inline nlohmann::ordered_json stats_json(const Run_summary& s)
 {
@@ -33,6 +53,7 @@ inline nlohmann::ordered_json stats_json(const Run_summary& s)
   j["solver_threads"] = s.solver_threads;
   j["height"] = s.height;
   j["height_automatic"] = s.automatic_height;
+  j["height_mode"] = height_mode_name(s.height_mode);
   j["vertices"] = s.vertices;
   j["faces"] = s.faces;
   j["repaired_edges"] = s.repaired_edges;

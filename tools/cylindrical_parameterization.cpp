@@ -138,6 +138,7 @@ int run(int argc, char** argv)
     SMP::Harmonic_cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
       turns, SMP::parameters::cylinder_height(options.height)
                .automatic_cylinder_height(options.automatic_height)
+               .optimal_cylinder_height(options.optimal_height)
                .cylindrical_weights(weights));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
     report = parameterizer.report();
@@ -148,6 +149,7 @@ int run(int argc, char** argv)
     SMP::Cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
       turns, SMP::parameters::cylinder_height(options.height)
                .automatic_cylinder_height(options.automatic_height)
+               .optimal_cylinder_height(options.optimal_height)
                .refresh_factor(options.refresh_factor)
                .progress_callback(std::function<bool(double)>(std::ref(bar))));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
@@ -160,6 +162,7 @@ int run(int argc, char** argv)
     return fail(std::string(SMP::cylindrical_error_message(code)) + ": " + report.message);
 
   summary.height = report.height;
+  summary.height_mode = report.height_mode;
   summary.vertices = num_vertices(mesh);
   summary.faces = num_faces(mesh);
   summary.distortion = report.distortion;
@@ -182,8 +185,9 @@ int run(int argc, char** argv)
     return fail("writing the output failed");
 
   if(!options.quiet)
-    std::cerr << "mapped " << summary.faces << " faces onto the cylinder of height " << summary.height
-              << " (" << options.method << "): symmetric stretch " << summary.distortion.symmetric_stretch
+    std::cerr << "mapped " << summary.faces << " faces onto the cylinder of height " << summary.height << " ("
+              << height_mode_description(summary.height_mode, options.method) << "; " << options.method
+              << "): symmetric stretch " << summary.distortion.symmetric_stretch
               << ", L2 stretch " << summary.distortion.l2_stretch << ", " << summary.distortion.flipped_faces
               << " flipped faces, " << total << " s\nwrote " << options.output << "\n";
   return 0;

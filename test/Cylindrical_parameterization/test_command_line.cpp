@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -89,6 +90,47 @@ TEST(CommandLine, MapsATubeAndWritesTheObjAndStats)
     std::remove("cli_stats.json");
     std::remove(input.c_str());
   }
+}
+
+TEST(CommandLine, HeightOptimalIsTheDefaultAndReported)
+{
+  const std::string input = write_tube(SMP::Tube_shape::Bow, 1500, "cli_height_bow.off");
+  // one run per height option: its height, mode and stretch from --stats-json
+  struct Run { double height = 0, stretch = 0; std::string mode, summary; };
+  auto run = [&](const std::string& options) {
+    Run r;
+    EXPECT_EQ(run_tool(input + " " + options + " -o cli_height_bow.obj --stats-json cli_height.json"), 0)
+      << options << ": " << read_file(stderr_file());
+    const auto j = nlohmann::json::parse(read_file("cli_height.json"), nullptr, false);
+    if(j.is_discarded())
+      return r;
+    r.height = j.value("height", 0.0);
+    r.mode = j.value("height_mode", "");
+    r.stretch = j["measures"].value("symmetric_stretch", 0.0);
+    r.summary = read_file(stderr_file());
+    return r;
+  };
+  const Run by_default = run(""), optimal = run("--height optimal"), automatic = run("--height auto"),
+            fixed = run("--height 2.5");
+  EXPECT_EQ(by_default.mode, "optimal");
+  EXPECT_EQ(by_default.height, optimal.height);
+  EXPECT_NE(by_default.summary.find("(optimal: found, least stretch; progressive)"), std::string::npos)
+    << by_default.summary;
+  EXPECT_NE(by_default.summary.find("height " + std::to_string(by_default.height).substr(0, 4)), std::string::npos)
+    << by_default.summary;
+  EXPECT_EQ(automatic.mode, "conformal");
+  EXPECT_NE(automatic.height, optimal.height);
+  EXPECT_LE(optimal.stretch, automatic.stretch);
+  EXPECT_EQ(fixed.mode, "fixed");
+  EXPECT_EQ(fixed.height, 2.5);
+  // the linear map's optimal height is its conformal modulus
+  const Run linear_optimal = run("--method harmonic"), linear_auto = run("--method harmonic --height auto");
+  EXPECT_EQ(linear_optimal.mode, "optimal");
+  EXPECT_EQ(linear_optimal.height, linear_auto.height);
+  EXPECT_EQ(run_tool(input + " --height best"), 2);
+  EXPECT_NE(read_file(stderr_file()).find("'auto' or 'optimal'"), std::string::npos) << read_file(stderr_file());
+  for(const char* f : {"cli_height_bow.off", "cli_height_bow.obj", "cli_height.json"})
+    std::remove(f);
 }
 
 TEST(CommandLine, BadInputWritesNothing)

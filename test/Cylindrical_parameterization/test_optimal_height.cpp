@@ -1,11 +1,15 @@
 // Tests of the stretch-optimal height: the closed form of the stretch as a function of h
-// against the measured stretch of the rescaled map, and the progressive method with the
+// against the measured stretch of the rescaled map; the progressive method with the
 // height free, from a poor start, on the straight cylinder (height L/R and the analytic
-// map).
+// map); the named parameter and the report; and on generated tubes and CGAL's real scans,
+// the stretch at the height found against the automatic height and a sweep of fixed ones.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
+#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Harmonic_cylindrical_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
@@ -16,13 +20,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
 namespace CI = SMP::internal::Cylindrical;
 using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
+using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
+using Progressive = SMP::Cylindrical_parameterizer_3<Mesh, Turns_map>;
 
 namespace {
 
@@ -110,7 +120,7 @@ TEST(OptimalHeight, ProgressiveMethodFindsLOverROnTheStraightCylinder)
   EXPECT_NEAR(map.height, length / radius, 0.01 * length / radius);
   EXPECT_GT(method.statistics().heights.size(), 2u);
   const auto check = CI::check_map(mesh, map, CI::corner_opposites(mesh));
-  EXPECT_TRUE(check.valid) << check.first_failure;
+  EXPECT_TRUE(check.valid) << check.message;
   const auto d = CI::measure_distortion(mesh, map);
   EXPECT_EQ(d.flipped_faces, 0u);
   EXPECT_NEAR(d.symmetric_stretch, 1.0, 0.005);
@@ -128,3 +138,130 @@ TEST(OptimalHeight, ProgressiveMethodFindsLOverROnTheStraightCylinder)
   EXPECT_LT(worst_u, 0.01) << "u differs from the analytic angle by more than 1% of a turn";
   EXPECT_LT(worst_v, 0.01 * length / radius);
 }
+
+namespace {
+
+struct Mapped
+{
+  double height = 0, stretch = 0;
+  SMP::Cylinder_height_mode mode = SMP::Cylinder_height_mode::Fixed;
+};
+
+// Maps `mesh` with `Parameterizer` and the named parameters `np`; every map must pass the
+// checker without a flipped face.
+template <class Parameterizer = Progressive, class NamedParameters>
+Mapped map_checked(Mesh& mesh, const NamedParameters& np, const std::string& what, UV_map* uv_out = nullptr)
+{
+  const UV_map uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv_height").first;
+  const Turns_map turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns_height", 0).first;
+  const auto bhd = SMP::first_boundary_halfedge(mesh);
+  Parameterizer parameterizer(turns, np);
+  Mapped m;
+  EXPECT_EQ(parameterizer.parameterize(mesh, bhd, uv), SMP::OK) << what << ": " << parameterizer.report().message;
+  m.height = parameterizer.report().height;
+  m.mode = parameterizer.report().height_mode;
+  const auto check = SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, m.height);
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
+  const auto d = SMP::measure_cylindrical_distortion(mesh, uv, turns, m.height);
+  EXPECT_EQ(d.flipped_faces, 0u) << what;
+  EXPECT_NEAR(d.symmetric_stretch, parameterizer.report().distortion.symmetric_stretch, 1e-12 * d.symmetric_stretch);
+  m.stretch = d.symmetric_stretch;
+  if(uv_out)
+    *uv_out = uv;
+  return m;
+}
+
+// The bar: the stretch at the height found is no higher than at the automatic
+// height, and within 1 % of the best of fixed heights from 0.35x to 2.8x the automatic one.
+void expect_optimal_beats_the_sweep(Mesh& mesh, const std::string& what)
+{
+  const Mapped automatic = map_checked(mesh, SMP::parameters::automatic_cylinder_height(true), what + " auto");
+  const Mapped optimal = map_checked(mesh, SMP::parameters::optimal_cylinder_height(true), what + " optimal");
+  EXPECT_EQ(optimal.mode, SMP::Cylinder_height_mode::Optimal);
+  EXPECT_LE(optimal.stretch, automatic.stretch) << what;
+  double best = automatic.stretch, best_factor = 1.0; // the sweep's 1x is the automatic run
+  for(double factor : {0.35, 0.5, 0.7, 1.4, 2.0, 2.8})
+  {
+    const Mapped fixed = map_checked(mesh, SMP::parameters::cylinder_height(factor * automatic.height),
+                                     what + " " + std::to_string(factor) + "x");
+    EXPECT_EQ(fixed.mode, SMP::Cylinder_height_mode::Fixed);
+    if(fixed.stretch < best)
+      best = fixed.stretch, best_factor = factor;
+  }
+  EXPECT_LE(optimal.stretch, 1.01 * best)
+    << what << ": optimal h = " << optimal.height << " (" << optimal.height / automatic.height
+    << "x auto), best fixed at " << best_factor << "x auto";
+}
+
+const char* const cgal_data = "/usr/share/doc/libcgal-demo/data.tar.gz";
+
+// One of the tube scans of CGAL's data set that the suite uses (test_cgal_scans.cpp).
+void expect_optimal_on_cgal_scan(const std::string& scan)
+{
+  ASSERT_TRUE(std::filesystem::exists(cgal_data))
+    << cgal_data << " is missing: run cmake/install_dependencies.sh (Debian package libcgal-demo)";
+  const std::string folder = "optimal_height_" + scan;
+  std::filesystem::create_directories(folder);
+  ASSERT_EQ(std::system(("tar -xzf " + std::string(cgal_data) + " -C " + folder + " data/meshes/" + scan + ".off").c_str()), 0);
+  Mesh mesh;
+  const auto reading = SMP::IO::read_tubular_mesh(folder + "/data/meshes/" + scan + ".off", mesh);
+  ASSERT_TRUE(reading.check.is_valid()) << scan << ": " << reading.check.message;
+  expect_optimal_beats_the_sweep(mesh, scan);
+  std::filesystem::remove_all(folder);
+}
+
+} // namespace
+
+TEST(OptimalHeight, NamedParameterReportsTheHeightFound)
+{
+  // the public parameterizer on the straight cylinder: L / R and the analytic map
+  const double radius = 1.5, length = 6;
+  Mesh mesh;
+  SMP::make_straight_tube(mesh, radius, length, 48, 30);
+  UV_map uv;
+  const Mapped m = map_checked(mesh, SMP::parameters::optimal_cylinder_height(true), "straight", &uv);
+  EXPECT_EQ(m.mode, SMP::Cylinder_height_mode::Optimal);
+  EXPECT_NEAR(m.height, length / radius, 0.01 * length / radius);
+  EXPECT_NEAR(m.stretch, 1.0, 0.005);
+  double worst_v = 0;
+  for(auto v : vertices(mesh))
+    worst_v = std::max(worst_v, std::abs(uv[v].y() - mesh.point(v).z() / radius));
+  EXPECT_LT(worst_v, 0.01 * length / radius);
+
+  // automatic_cylinder_height(true) overrides it: the conformal run, bit for bit
+  const Mapped automatic = map_checked(mesh, SMP::parameters::automatic_cylinder_height(true), "auto");
+  const Mapped both = map_checked(mesh, SMP::parameters::optimal_cylinder_height(true).automatic_cylinder_height(true), "both");
+  EXPECT_EQ(automatic.mode, SMP::Cylinder_height_mode::Conformal);
+  EXPECT_EQ(both.mode, SMP::Cylinder_height_mode::Conformal);
+  EXPECT_EQ(both.height, automatic.height);
+  EXPECT_EQ(both.stretch, automatic.stretch);
+  // and it overrides a fixed height
+  const Mapped over_fixed = map_checked(mesh, SMP::parameters::cylinder_height(1.0).optimal_cylinder_height(true), "over");
+  EXPECT_EQ(over_fixed.height, m.height);
+}
+
+TEST(OptimalHeight, LinearMapKeepsItsConformalHeight)
+{
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Bow, 2000, mesh);
+  using Linear = SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map>;
+  const Mapped automatic = map_checked<Linear>(mesh, SMP::parameters::automatic_cylinder_height(true), "linear auto");
+  const Mapped optimal = map_checked<Linear>(mesh, SMP::parameters::optimal_cylinder_height(true), "linear optimal");
+  EXPECT_EQ(optimal.mode, SMP::Cylinder_height_mode::Optimal);
+  EXPECT_EQ(optimal.height, automatic.height);
+  EXPECT_EQ(optimal.stretch, automatic.stretch);
+}
+
+TEST(OptimalHeight, GeneratedTubesBeatTheAutomaticHeightAndTheSweep)
+{
+  for(SMP::Tube_shape shape : {SMP::Tube_shape::Screwdriver, SMP::Tube_shape::Bow, SMP::Tube_shape::Knot})
+  {
+    Mesh mesh;
+    SMP::make_tube(shape, 2500, mesh);
+    expect_optimal_beats_the_sweep(mesh, SMP::tube_shape_name(shape));
+  }
+}
+
+TEST(OptimalHeight, CgalScanChineseDragon) { expect_optimal_on_cgal_scan("ChineseDragon-10kv"); }
+TEST(OptimalHeight, CgalScanBlade) { expect_optimal_on_cgal_scan("blade"); }
+TEST(OptimalHeight, CgalScanTriangularHole) { expect_optimal_on_cgal_scan("triangular_hole"); }

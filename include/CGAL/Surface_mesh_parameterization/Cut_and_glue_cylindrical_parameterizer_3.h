@@ -48,6 +48,11 @@ namespace Surface_mesh_parameterization {
 ///     \cgalParamDescription{the height from the conformal modulus of the tube, overriding `cylinder_height`}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{optimal_cylinder_height}
+///     \cgalParamDescription{the method's best height: for this baseline the conformal
+///       modulus, which fixes the planar rectangle's aspect before the stretch is optimized}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the vertex points, valid for every mesh the object maps}
 ///     \cgalParamType{a `ReadablePropertyMap` from `vertex_descriptor` to a CGAL `Point_3`}
@@ -161,10 +166,10 @@ Cut_and_glue_stages cut_and_glue_cylindrical_stages(
     view.label_boundaries(first_border);
     const CI::Tube_mesh& mesh = view.mesh();
     double height = choice.value;
-    if(choice.automatic)
+    if(choice.conformal_start())
       height = CI::conformal_height(mesh);
     if(!(height > 0) || !std::isfinite(height))
-      return fail(choice.automatic ? ERROR_CANNOT_SOLVE_LINEAR_SYSTEM : ERROR_WRONG_PARAMETER,
+      return fail(choice.conformal_start() ? ERROR_CANNOT_SOLVE_LINEAR_SYSTEM : ERROR_WRONG_PARAMETER,
                   "the cylinder height must be a positive number");
     CI::cut_and_glue(mesh, CI::corner_opposites(mesh), height, method, stages, [](const char*) {});
   }

@@ -15,6 +15,7 @@ namespace Surface_mesh_parameterization {
 namespace internal_np {
 enum cylinder_height_t { cylinder_height };
 enum automatic_cylinder_height_t { automatic_cylinder_height };
+enum optimal_cylinder_height_t { optimal_cylinder_height };
 enum cylindrical_weights_t { cylindrical_weights };
 enum refresh_factor_t { refresh_factor };
 enum max_final_sweeps_t { max_final_sweeps };
@@ -45,6 +46,15 @@ enum verify_each_split_t { verify_each_split };
 ///     \cgalParamDescription{whether the height is the conformal modulus of the tube
 ///       (`2π / E` with `E` the Dirichlet energy of the harmonic function that is 0 on one
 ///       boundary and 1 on the other); overrides `cylinder_height`}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{optimal_cylinder_height}
+///     \cgalParamDescription{whether the height is each method's best: the progressive
+///       method finds the height that minimizes the symmetric stretch of its map, as one
+///       more unknown of its optimization; the linear map and the cut-and-glue baseline
+///       take the conformal modulus. `report().height` is the height found. Overrides
+///       `cylinder_height`; `automatic_cylinder_height(true)` overrides it}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
@@ -101,6 +111,8 @@ struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Ba
   CGAL_CYLINDRICAL_ADD_SETTER(cylinder_height, internal_np::cylinder_height_t)
   /// sets `automatic_cylinder_height`: whether the height is the tube's conformal modulus
   CGAL_CYLINDRICAL_ADD_SETTER(automatic_cylinder_height, internal_np::automatic_cylinder_height_t)
+  /// sets `optimal_cylinder_height`: whether the height is the method's best (least stretch)
+  CGAL_CYLINDRICAL_ADD_SETTER(optimal_cylinder_height, internal_np::optimal_cylinder_height_t)
   /// sets `cylindrical_weights`: the edge weights of the linear map
   CGAL_CYLINDRICAL_ADD_SETTER(cylindrical_weights, internal_np::cylindrical_weights_t)
   /// sets `refresh_factor`: the growth of the vertex count between two global passes
@@ -130,6 +142,8 @@ namespace parameters {
 CGAL_CYLINDRICAL_ADD_STARTER(cylinder_height, internal_np::cylinder_height_t)
 /// starts a pack with `automatic_cylinder_height`: whether the height is the tube's conformal modulus
 CGAL_CYLINDRICAL_ADD_STARTER(automatic_cylinder_height, internal_np::automatic_cylinder_height_t)
+/// starts a pack with `optimal_cylinder_height`: whether the height is the method's best (least stretch)
+CGAL_CYLINDRICAL_ADD_STARTER(optimal_cylinder_height, internal_np::optimal_cylinder_height_t)
 /// starts a pack with `cylindrical_weights`: the edge weights of the linear map
 CGAL_CYLINDRICAL_ADD_STARTER(cylindrical_weights, internal_np::cylindrical_weights_t)
 /// starts a pack with `refresh_factor`: the growth of the vertex count between two global passes

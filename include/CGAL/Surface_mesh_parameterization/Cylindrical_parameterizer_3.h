@@ -41,6 +41,12 @@ namespace Surface_mesh_parameterization {
 ///     \cgalParamDescription{the height from the conformal modulus of the tube, overriding `cylinder_height`}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{optimal_cylinder_height}
+///     \cgalParamDescription{find the height that minimizes the symmetric stretch, as one
+///       more unknown of the optimization (from the conformal modulus); `report().height`
+///       is the height found. Overrides `cylinder_height`, overridden by `automatic_cylinder_height(true)`}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{refresh_factor}
 ///     \cgalParamDescription{a pass over all vertices whenever their count has grown by this factor}
 ///     \cgalParamType{`double` > 1} \cgalParamDefault{1.5}
@@ -112,7 +118,9 @@ private:
       report.message = "the refresh factor must be greater than 1 and the final sweeps at least 0";
       return ERROR_WRONG_PARAMETER;
     }
-    internal::Cylindrical::Progressive_parameterization method(tube, m_options);
+    internal::Cylindrical::Progressive_options options = m_options;
+    options.optimize_height = this->height_choice().method_finds_height();
+    internal::Cylindrical::Progressive_parameterization method(tube, options);
     return method.run(map, report.message, [&timer](const char* phase) { timer.end_phase(phase); });
   }
 

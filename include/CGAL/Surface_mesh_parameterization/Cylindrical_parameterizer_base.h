@@ -148,6 +148,8 @@ protected:
       };
     }
   }
+  /// the height the named parameters ask for
+  const internal::Cylindrical::Height_choice& height_choice() const { return m_height; }
   /// the map every run writes the turns into
   void set_turns_map(Turns_map turns) { m_state->turns = std::move(turns); m_state->user_turns = true; }
 

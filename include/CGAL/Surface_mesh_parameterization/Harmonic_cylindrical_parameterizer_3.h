@@ -41,6 +41,11 @@ namespace Surface_mesh_parameterization {
 ///       `cylinder_height`; solved with this map's own factorization as preconditioner}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{optimal_cylinder_height}
+///     \cgalParamDescription{the method's best height: for the linear map the conformal
+///       modulus (the map is harmonic, the height is its conformal modulus)}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{cylindrical_weights}
 ///     \cgalParamDescription{the edge weights}
 ///     \cgalParamType{`Cylindrical_weights`} \cgalParamDefault{`Cylindrical_weights::Mean_value`}

@@ -46,11 +46,17 @@ private:
   std::chrono::steady_clock::time_point m_start;
 };
 
-/// The height requested by named parameters: a fixed value, or the conformal modulus.
+/// The height requested by named parameters: a fixed value, the conformal modulus, or
+/// the method's optimal height (which starts from the conformal modulus).
 struct Height_choice
 {
   double value = 1.0;
   bool automatic = false;
+  bool optimal = false;
+  /// the driver starts from the conformal modulus
+  bool conformal_start() const { return automatic || optimal; }
+  /// the method is to find the height (`optimal`, not overridden by `automatic`)
+  bool method_finds_height() const { return optimal && !automatic; }
 };
 
 template <class NamedParameters>
@@ -61,6 +67,7 @@ Height_choice height_choice(const NamedParameters& np)
   Height_choice c;
   c.value = choose_parameter(get_parameter(np, Surface_mesh_parameterization::internal_np::cylinder_height), 1.0);
   c.automatic = choose_parameter(get_parameter(np, Surface_mesh_parameterization::internal_np::automatic_cylinder_height), false);
+  c.optimal = choose_parameter(get_parameter(np, Surface_mesh_parameterization::internal_np::optimal_cylinder_height), false);
   return c;
 }
 
@@ -73,8 +80,9 @@ inline Error_code fail(Cylindrical_parameterization_report& report, Error_code c
 
 /// Runs `compute(mesh, opposite, map, report, timer)` (which fills `map` for the height
 /// `map.height`, labels and points of `mesh` being set) between the common steps. With an
-/// automatic height, the driver computes the conformal height first, unless
-/// `compute_finds_height`: then `map.height` is 0 and `compute` sets it.
+/// automatic or optimal height, the driver computes the conformal height first, unless
+/// `compute_finds_height`: then `map.height` is 0 and `compute` sets it. An optimal
+/// height is only a start: `compute` may change `map.height` (the progressive method).
 template <class TriangleMesh, class VertexPointMap, class VertexUVMap, class HalfedgeTurnsMap, class Compute>
 Error_code run_parameterizer(const TriangleMesh& tm,
                              typename boost::graph_traits<TriangleMesh>::halfedge_descriptor first_border,
@@ -91,7 +99,7 @@ Error_code run_parameterizer(const TriangleMesh& tm,
       return fail(report, input.code, "input: " + input.message);
     if(first_border == boost::graph_traits<TriangleMesh>::null_halfedge() || !is_border(first_border, tm))
       return fail(report, ERROR_WRONG_PARAMETER, "the given halfedge is not a border halfedge");
-    if(!height.automatic && !(height.value > 0 && std::isfinite(height.value)))
+    if(!height.conformal_start() && !(height.value > 0 && std::isfinite(height.value)))
       return fail(report, ERROR_WRONG_PARAMETER, "the cylinder height must be a positive number");
 
     Tube_mesh_view<TriangleMesh> view(tm, vpm);
@@ -104,9 +112,9 @@ Error_code run_parameterizer(const TriangleMesh& tm,
 
     Cylindrical_map map;
     map.height = height.value;
-    if(height.automatic && compute_finds_height)
+    if(height.conformal_start() && compute_finds_height)
       map.height = 0;
-    else if(height.automatic)
+    else if(height.conformal_start())
     {
       map.height = conformal_height(mesh);
       if(!(map.height > 0) || !std::isfinite(map.height))
@@ -118,6 +126,9 @@ Error_code run_parameterizer(const TriangleMesh& tm,
     if(code != OK)
       return fail(report, code, report.message.empty() ? cylindrical_error_message(code) : report.message);
     report.height = map.height;
+    report.height_mode = height.method_finds_height() ? Cylinder_height_mode::Optimal
+                         : height.automatic           ? Cylinder_height_mode::Conformal
+                                                      : Cylinder_height_mode::Fixed;
 
     const Cylindrical_map_check check = check_map(mesh, map, opposite);
     timer.end_phase("check");
