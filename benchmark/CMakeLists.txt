@@ -29,3 +29,7 @@ target_link_libraries(cylindrical_height_benchmark PRIVATE cylindrical_programs)
 target_compile_definitions(cylindrical_height_benchmark PRIVATE
   CYLINDRICAL_TOOL_PATH="$<TARGET_FILE:cylindrical_parameterization>")
 add_dependencies(cylindrical_height_benchmark cylindrical_parameterization)
+
+# The design choices of the optimal height, in-process (the manual's figures).
+add_executable(cylindrical_height_design_benchmark height_design_benchmark.cpp)
+target_link_libraries(cylindrical_height_design_benchmark PRIVATE cylindrical_programs)
