@@ -90,18 +90,10 @@ public:
     Error_code code = ERROR_WRONG_PARAMETER;
     if(!turns)
       code = internal::Cylindrical::fail(report, code, "no turns map was given to the parameterizer");
-    else
-    {
-      const Derived& self = static_cast<const Derived&>(*this);
-      code = internal::Cylindrical::run_parameterizer(
-        mesh, bhd, vertex_points(mesh), uvmap, *turns, m_height, report,
-        [&self](const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
-                internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& run_report,
-                internal::Cylindrical::Phase_timer& timer) {
-          return self.compute(tube, opposite, map, run_report, timer);
-        },
-        Derived::finds_automatic_height);
-    }
+    else if(m_points) // the user's vertex point map, erased
+      code = run(mesh, bhd, Vertex_points(m_points), uvmap, *turns, report);
+    else // the mesh's own points, read directly: no indirect call per point on the common path
+      code = run(mesh, bhd, get(CGAL::vertex_point, mesh), uvmap, *turns, report);
     std::lock_guard<std::mutex> lock(m_state->mutex);
     m_state->report = std::move(report);
     if(code == OK)
@@ -164,16 +156,17 @@ private:
     Cylindrical_parameterization_report report;
   };
 
-  // The user's vertex point map if one was given, else the mesh's own points.
-  Vertex_points vertex_points(const TriangleMesh& mesh) const
+  template <class VertexPointMap, class VertexUVmap>
+  Error_code run(const TriangleMesh& mesh, halfedge_descriptor bhd, VertexPointMap points, VertexUVmap uvmap,
+                 Turns_map turns, Cylindrical_parameterization_report& report) const
   {
-    if(m_points)
-      return Vertex_points(m_points);
-    const auto vpm = get(CGAL::vertex_point, mesh);
-    return Vertex_points(Point_function([vpm](vertex_descriptor v) {
-      const auto& p = get(vpm, v);
-      return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }));
+    const Derived& self = static_cast<const Derived&>(*this);
+    return internal::Cylindrical::run_parameterizer(
+      mesh, bhd, points, uvmap, turns, m_height, report,
+      [&self](const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
+              internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& run_report,
+              internal::Cylindrical::Phase_timer& timer) { return self.compute(tube, opposite, map, run_report, timer); },
+      Derived::finds_automatic_height);
   }
 
   std::optional<Turns_map> turns_for_run(const TriangleMesh& mesh) const
