@@ -379,11 +379,22 @@ inline void boundary_arc_length_u(const Tube_mesh& mesh, const std::vector<int>&
     if(mesh.boundary[start] == INTERIOR || done[start])
       continue;
     const double direction = (mesh.boundary[start] == FIRST_BOUNDARY) ? 1.0 : -1.0;
+    double arc = 0;
+    for(int v = start, c; !(v == start && arc > 0); v = corner_target(mesh, c))
+    {
+      c = next_corner[v];
+      arc += length(c);
+    }
+    // An edge shorter than 1e-12 of the boundary counts as that long: with edge lengths
+    // 16 orders of magnitude apart, the short edge's u step rounds to 0 and the face on
+    // it is flat. Ordinary boundaries have no such edge: their u is plain arc length.
+    const double shortest = 1e-12 * arc;
+    auto step = [&](int c) { return std::max(length(c), shortest); };
     double perimeter = 0;
     for(int v = start, c; !(v == start && perimeter > 0); v = corner_target(mesh, c))
     {
       c = next_corner[v];
-      perimeter += length(c);
+      perimeter += step(c);
     }
     u[start] = 0;
     done[start] = 1;
@@ -393,7 +404,7 @@ inline void boundary_arc_length_u(const Tube_mesh& mesh, const std::vector<int>&
       const int t = corner_target(mesh, c);
       if(t == start)
         break;
-      u[t] = u[v] - form[c] + direction * length(c) / perimeter;
+      u[t] = u[v] - form[c] + direction * step(c) / perimeter;
       done[t] = 1;
     }
   }
