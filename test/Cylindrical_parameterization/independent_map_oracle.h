@@ -111,11 +111,10 @@ public:
           lf.v_min = std::min(lf.v_min, lf.v[i]);
           lf.v_max = std::max(lf.v_max, lf.v[i]);
         }
+        // (v is read, not computed: it needs no margin)
         const double pad = 1e-9 * (1 + std::abs(lf.u_min) + std::abs(lf.u_max));
         lf.u_min -= pad;
         lf.u_max += pad;
-        lf.v_min -= 1e-9 * (1 + std::abs(lf.v_min));
-        lf.v_max += 1e-9 * (1 + std::abs(lf.v_max));
       }
       m_faces.push_back(lf);
     }
@@ -179,8 +178,8 @@ public:
   Location locate(double u, double v) const
   {
     Location l;
-    const int col = std::clamp(static_cast<int>(std::floor(u * m_columns)), 0, m_columns - 1);
-    const int row = std::clamp(static_cast<int>(std::floor(v / m_h * m_rows)), 0, m_rows - 1);
+    const int col = cell(u, m_columns);
+    const int row = cell(v / m_h, m_rows);
     const FT fv(v);
     for(const auto& entry : m_buckets[static_cast<std::size_t>(row) * m_columns + col])
     {
@@ -307,6 +306,12 @@ private:
            " sample points are covered more than once");
   }
 
+  // The cell of x in [0, 1) among n, clamped before the conversion (x may be huge).
+  static int cell(double x, int n)
+  {
+    return static_cast<int>(std::clamp(std::floor(x * n), 0.0, static_cast<double>(n - 1)));
+  }
+
   // A bucket grid over [0, 1) x [0, h]: each face copy (face, whole turns to add to a
   // query's u) goes into every cell its bounding box meets.
   void build_buckets()
@@ -320,14 +325,15 @@ private:
     for(std::size_t f = 0; f < m_faces.size(); ++f)
     {
       const Lifted_face& lf = m_faces[f];
-      if(lf.halfedges.size() != 3 || !std::isfinite(lf.u_min + lf.u_max + lf.v_min + lf.v_max))
+      // a face that is not a triangle or lies far off the domain covers no sample point
+      if(lf.halfedges.size() != 3 || !std::isfinite(lf.u_min + lf.u_max + lf.v_min + lf.v_max) ||
+         std::abs(lf.u_min) > 1e6 || std::abs(lf.u_max) > 1e6)
         continue;
       // at most three turns wide: a wider face is broken anyway, its copies beyond are not needed
       const double lo = std::max(lf.u_min, lf.u_max - 3.0);
       const long c0 = static_cast<long>(std::floor(lo * m_columns));
       const long c1 = static_cast<long>(std::floor(lf.u_max * m_columns));
-      const int r0 = std::clamp(static_cast<int>(std::floor(lf.v_min / m_h * m_rows)), 0, m_rows - 1);
-      const int r1 = std::clamp(static_cast<int>(std::floor(lf.v_max / m_h * m_rows)), 0, m_rows - 1);
+      const int r0 = cell(lf.v_min / m_h, m_rows), r1 = cell(lf.v_max / m_h, m_rows);
       for(long c = c0; c <= c1; ++c)
       {
         const long wrapped = ((c % m_columns) + m_columns) % m_columns;

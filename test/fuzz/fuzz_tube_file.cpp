@@ -1,8 +1,11 @@
 // The fuzz target of the whole path a user's file takes: bytes -> file -> reader and
-// input checks -> both parameterizers -> the public checker. Any crash, sanitizer report,
-// hang, or broken promise (a rejected file that leaves a mesh behind, a successful map
-// that the checker refuses, a failed run that wrote the maps) aborts, so libFuzzer (or
-// the replay driver, fuzz_replay_main.cpp) reports it.
+// input checks -> both parameterizers -> the public checker and the independent oracle.
+// Any crash, sanitizer report, hang, or broken promise aborts, so libFuzzer (or the
+// replay driver, fuzz_replay_main.cpp) reports it: a rejected file that leaves a mesh
+// behind, a valid tube that the linear map with its default weights does not map, a
+// successful map that the checker or the oracle refuses, a failed run that wrote the maps.
+#include "../Cylindrical_parameterization/independent_map_oracle.h"
+
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
@@ -117,8 +120,24 @@ void save_failure(const char* method)
 const Kernel::Point_2 sentinel_uv(-7, -7);
 constexpr int sentinel_turns = 77;
 
+/// What a method may answer on a valid tube besides OK.
+enum class May_fail
+{
+  /// never: the linear map with positive weights at a fixed height is bijective by
+  /// Tutte's and Floater's theorems, and the input check has refused every mesh they
+  /// do not cover (degenerate faces, non-manifold, not a tube)
+  Never,
+  /// only ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: the conformal modulus (automatic height) of a
+  /// flattened or sliver-filled tube may not be a positive number
+  Automatic_height,
+  /// any error: cotangent weights fold on obtuse triangles, the progressive method may
+  /// refuse a hostile tube; a failure must only leave the maps untouched
+  Any_error
+};
+
 template <class Parameterizer>
-void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_map turns, const char* method)
+void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_map turns, const char* method,
+                   May_fail may_fail)
 {
   for(auto v : vertices(mesh))
     uv[v] = sentinel_uv;
@@ -134,6 +153,9 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
   if(code != SMP::OK)
   {
     save_failure(method);
+    if(may_fail == May_fail::Never ||
+       (may_fail == May_fail::Automatic_height && code != SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM))
+      finding(std::string(method) + " failed on a valid tube: " + report.message);
     for(auto v : vertices(mesh))
       if(uv[v] != sentinel_uv)
         finding(std::string(method) + " failed (" + report.message + ") but wrote the uv map");
@@ -146,6 +168,12 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
     SMP::check_cylindrical_parameterization(mesh, border, uv, turns, report.height);
   if(!check.valid)
     finding(std::string(method) + " returned OK but the checker says: " + check.first_failure);
+  // fewer sample points than the tests: each input must stay fast
+  const independent_oracle::Sampling sampling{1000, 14, 33, 17};
+  const independent_oracle::Oracle_verdict oracle =
+    independent_oracle::check_map_independently(mesh, border, uv, turns, report.height, sampling);
+  if(!oracle.valid)
+    finding(std::string(method) + " returned OK but the independent oracle says: " + oracle.first_failure);
 }
 
 } // namespace
@@ -189,20 +217,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const unsigned variant = size > 0 ? data[size - 1] : 0;
   const bool automatic = (variant & 1) != 0;
   {
+    SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map> harmonic(turns, SMP::parameters::cylinder_height(2.0));
+    map_and_check(mesh, harmonic, uv, turns, "harmonic (mean value)", May_fail::Never);
+  }
+  if(automatic)
+  {
     SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map> harmonic(
-      turns, SMP::parameters::cylinder_height(2.0).automatic_cylinder_height(automatic));
-    map_and_check(mesh, harmonic, uv, turns, "harmonic (mean value)");
+      turns, SMP::parameters::automatic_cylinder_height(true));
+    map_and_check(mesh, harmonic, uv, turns, "harmonic (mean value, automatic height)", May_fail::Automatic_height);
   }
   if(variant & 2)
   {
     SMP::Harmonic_cylindrical_parameterizer_3<Mesh, Turns_map> cotangent(
       turns, SMP::parameters::cylinder_height(2.0).cylindrical_weights(SMP::Cylindrical_weights::Cotangent));
-    map_and_check(mesh, cotangent, uv, turns, "harmonic (cotangent)");
+    map_and_check(mesh, cotangent, uv, turns, "harmonic (cotangent)", May_fail::Any_error);
   }
   {
     SMP::Cylindrical_parameterizer_3<Mesh, Turns_map> progressive(
       turns, SMP::parameters::cylinder_height(2.0).automatic_cylinder_height(!automatic));
-    map_and_check(mesh, progressive, uv, turns, "progressive");
+    map_and_check(mesh, progressive, uv, turns, "progressive", May_fail::Any_error);
   }
   return 0;
 }
