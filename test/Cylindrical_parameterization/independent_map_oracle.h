@@ -26,11 +26,11 @@ namespace independent_oracle {
 
 using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 
-/// What the oracle found; `first_failure` names the first violated property.
+/// What the oracle found; `message` names the first violated property, as the checker's does.
 struct Oracle_verdict
 {
   bool valid = true;
-  std::string first_failure;
+  std::string message = "valid map";
   std::size_t non_positive_faces = 0;
   std::size_t points_tested = 0;
   std::size_t uncovered_points = 0;       ///< in no lifted face: a gap
@@ -130,7 +130,7 @@ public:
     Oracle_verdict r;
     auto fail = [&r](const std::string& why) {
       if(r.valid)
-        r.first_failure = why;
+        r.message = why;
       r.valid = false;
     };
     for(std::size_t f = 0; f < m_faces.size(); ++f)

@@ -82,9 +82,9 @@ Mapped map_and_check(Mesh& mesh, const std::string& what, SMP::Error_code expect
     return m;
   m.height = parameterizer.report().height;
   const auto check = SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, m.height);
-  EXPECT_TRUE(check.valid) << what << ": " << check.first_failure;
+  EXPECT_TRUE(check.valid) << what << ": " << check.message;
   const auto oracle = independent_oracle::check_map_independently(mesh, bhd, uv, turns, m.height);
-  EXPECT_TRUE(oracle.valid) << what << ": " << oracle.first_failure;
+  EXPECT_TRUE(oracle.valid) << what << ": " << oracle.message;
   m.distortion = SMP::measure_cylindrical_distortion(mesh, uv, turns, m.height);
   EXPECT_EQ(m.distortion.flipped_faces, 0u) << what;
   return m;

@@ -127,7 +127,7 @@ TEST(IndependentOracle, EveryMethodOnEveryGeneratedTube)
       ASSERT_EQ(r.height, h) << what;
       const auto bhd = SMP::first_boundary_halfedge(mesh);
       const independent_oracle::Oracle_verdict oracle = independent_oracle::check_map_independently(mesh, bhd, uv, turns, h);
-      EXPECT_TRUE(oracle.valid) << what << ": " << oracle.first_failure;
+      EXPECT_TRUE(oracle.valid) << what << ": " << oracle.message;
       EXPECT_TRUE(oracle.area_is_h) << what;
       EXPECT_EQ(oracle.points_tested, 3000u + 64u * 33u) << what;
       EXPECT_TRUE(SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, h).valid) << what;
@@ -175,5 +175,5 @@ TEST(IndependentOracle, PolyhedronThroughGraphTraits)
   const auto bhd = SMP::first_boundary_halfedge(tube);
   ASSERT_EQ(parameterizer.parameterize(tube, bhd, uv), SMP::OK) << parameterizer.report().message;
   const auto oracle = independent_oracle::check_map_independently(tube, bhd, uv, turns, 6.0);
-  EXPECT_TRUE(oracle.valid) << oracle.first_failure;
+  EXPECT_TRUE(oracle.valid) << oracle.message;
 }

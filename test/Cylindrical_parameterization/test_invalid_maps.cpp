@@ -252,8 +252,8 @@ struct Invalid_case
 {
   const char* name;
   std::function<Map_arrays()> mutate;
-  const char* checker_says;  ///< a substring of the checker's first_failure; nullptr: valid
-  const char* oracle_says;   ///< a substring of the oracle's first_failure
+  const char* checker_says;  ///< a substring of the checker's message; nullptr: valid
+  const char* oracle_says;   ///< a substring of the oracle's message
   long non_positive = -1;    ///< faces not strictly positive, if pinned (both must count it)
 };
 
@@ -362,17 +362,17 @@ TEST(InvalidMaps, TheCheckerAndTheOracleRejectEachMutationForItsReason)
     const Verdicts v = judge(base().mesh, m);
     if(c.checker_says == nullptr)
     {
-      EXPECT_TRUE(v.checker.valid) << c.name << ": " << v.checker.first_failure;
-      EXPECT_TRUE(v.oracle.valid) << c.name << ": " << v.oracle.first_failure;
+      EXPECT_TRUE(v.checker.valid) << c.name << ": " << v.checker.message;
+      EXPECT_TRUE(v.oracle.valid) << c.name << ": " << v.oracle.message;
     }
     else
     {
       EXPECT_FALSE(v.checker.valid) << c.name;
-      EXPECT_NE(v.checker.first_failure.find(c.checker_says), std::string::npos)
-        << c.name << ": the checker says '" << v.checker.first_failure << "', expected '" << c.checker_says << "'";
+      EXPECT_NE(v.checker.message.find(c.checker_says), std::string::npos)
+        << c.name << ": the checker says '" << v.checker.message << "', expected '" << c.checker_says << "'";
       EXPECT_FALSE(v.oracle.valid) << c.name;
-      EXPECT_NE(v.oracle.first_failure.find(c.oracle_says), std::string::npos)
-        << c.name << ": the oracle says '" << v.oracle.first_failure << "', expected '" << c.oracle_says << "'";
+      EXPECT_NE(v.oracle.message.find(c.oracle_says), std::string::npos)
+        << c.name << ": the oracle says '" << v.oracle.message << "', expected '" << c.oracle_says << "'";
     }
     if(c.non_positive >= 0)
     {

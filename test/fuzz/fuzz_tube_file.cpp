@@ -167,13 +167,13 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
   const SMP::Cylindrical_map_check check =
     SMP::check_cylindrical_parameterization(mesh, border, uv, turns, report.height);
   if(!check.valid)
-    finding(std::string(method) + " returned OK but the checker says: " + check.first_failure);
+    finding(std::string(method) + " returned OK but the checker says: " + check.message);
   // fewer sample points than the tests: each input must stay fast
   const independent_oracle::Sampling sampling{1000, 14, 33, 17};
   const independent_oracle::Oracle_verdict oracle =
     independent_oracle::check_map_independently(mesh, border, uv, turns, report.height, sampling);
   if(!oracle.valid)
-    finding(std::string(method) + " returned OK but the independent oracle says: " + oracle.first_failure);
+    finding(std::string(method) + " returned OK but the independent oracle says: " + oracle.message);
 }
 
 } // namespace
