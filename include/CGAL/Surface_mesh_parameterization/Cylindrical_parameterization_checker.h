@@ -76,6 +76,7 @@ inline Cylindrical_map_check check_map(const Tube_mesh& mesh, const Cylindrical_
   for(int i = 0; i < mesh.number_of_vertices() && result.valid; ++i)
   {
     std::ostringstream why;
+    why.precision(17); // a v one ulp off its row must not print as the row
     if(!(map.u[i] >= 0 && map.u[i] < 1))
       why << "vertex " << i << " has u = " << map.u[i] << " outside [0, 1)";
     else if(!(map.v[i] >= 0 && map.v[i] <= h))
