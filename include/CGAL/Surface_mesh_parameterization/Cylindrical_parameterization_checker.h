@@ -119,7 +119,7 @@ inline Cylindrical_map_check check_map(const Tube_mesh& mesh, const Cylindrical_
       fail("a boundary winds " + std::to_string(winding[0]) + " and the other " +
            std::to_string(winding[1]) + " times; each must wind once");
     else if(winding[0] != -winding[1])
-      fail("the two boundaries wind in opposite directions around the cylinder");
+      fail("the two boundaries wind the same way around the cylinder; they must wind opposite ways");
   }
   if(result.valid && std::abs(result.total_area - h) > 1e-9 * std::max(1.0, h))
   {
