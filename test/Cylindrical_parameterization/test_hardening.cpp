@@ -374,35 +374,39 @@ TEST(Hardening, EveryBrokenTubeIsRejectedByTheToolWithItsMessage)
     const char* name;
     TS::Polygon_soup soup;
     SMP::Tube_defect defect;
+    SMP::Error_code code;
   };
   const Case cases[] = {
-    {"duplicate_face", tube_with_duplicate_face(false), SMP::Tube_defect::Duplicate_face},
-    {"duplicate_face_reversed", tube_with_duplicate_face(true), SMP::Tube_defect::Duplicate_face},
-    {"zero_area_face", TS::make_broken_degenerate_face(), SMP::Tube_defect::Degenerate_face},
-    {"nonmanifold_vertex", TS::make_broken_nonmanifold_vertex(), SMP::Tube_defect::Non_manifold_vertex},
-    {"nonmanifold_edge", TS::make_broken_nonmanifold_edge(), SMP::Tube_defect::Non_manifold_edge},
-    {"flipped_face", tube_with_flipped_face(), SMP::Tube_defect::Inconsistent_orientation},
-    {"moebius", moebius_strip(), SMP::Tube_defect::Inconsistent_orientation},
-    {"isolated_vertex", tube_with_isolated_vertex(), SMP::Tube_defect::Isolated_vertex},
-    {"repeated_vertex", tube_with_repeated_vertex_face(), SMP::Tube_defect::Invalid_face},
-    {"quad", TS::make_broken_quad_face(), SMP::Tube_defect::Not_triangle_mesh},
+    {"duplicate_face", tube_with_duplicate_face(false), SMP::Tube_defect::Duplicate_face, SMP::ERROR_NOT_A_TUBE},
+    {"duplicate_face_reversed", tube_with_duplicate_face(true), SMP::Tube_defect::Duplicate_face, SMP::ERROR_NOT_A_TUBE},
+    {"zero_area_face", TS::make_broken_degenerate_face(), SMP::Tube_defect::Degenerate_face, SMP::ERROR_DEGENERATE_INPUT},
+    {"nonmanifold_vertex", TS::make_broken_nonmanifold_vertex(), SMP::Tube_defect::Non_manifold_vertex,
+     SMP::ERROR_NOT_A_TUBE},
+    {"nonmanifold_edge", TS::make_broken_nonmanifold_edge(), SMP::Tube_defect::Non_manifold_edge, SMP::ERROR_NOT_A_TUBE},
+    {"flipped_face", tube_with_flipped_face(), SMP::Tube_defect::Inconsistent_orientation, SMP::ERROR_NOT_A_TUBE},
+    {"moebius", moebius_strip(), SMP::Tube_defect::Inconsistent_orientation, SMP::ERROR_NOT_A_TUBE},
+    {"isolated_vertex", tube_with_isolated_vertex(), SMP::Tube_defect::Isolated_vertex, SMP::ERROR_NOT_A_TUBE},
+    {"repeated_vertex", tube_with_repeated_vertex_face(), SMP::Tube_defect::Invalid_face, SMP::ERROR_DEGENERATE_INPUT},
+    {"quad", TS::make_broken_quad_face(), SMP::Tube_defect::Not_triangle_mesh, SMP::ERROR_NON_TRIANGULAR_MESH},
     // wrong topology, every kind: 0, 1 and 3 boundaries, handles, components
-    {"sphere", TS::make_broken_sphere(), SMP::Tube_defect::Wrong_boundary_count},
-    {"disk", TS::make_broken_disk(), SMP::Tube_defect::Wrong_boundary_count},
-    {"torus", TS::make_broken_torus(), SMP::Tube_defect::Wrong_boundary_count},
-    {"three_boundaries", TS::make_broken_three_boundaries(), SMP::Tube_defect::Wrong_boundary_count},
-    {"genus_one", TS::make_broken_genus_one(), SMP::Tube_defect::Not_genus_zero},
-    {"two_components", TS::make_broken_two_components(), SMP::Tube_defect::Multiple_components},
+    {"sphere", TS::make_broken_sphere(), SMP::Tube_defect::Wrong_boundary_count, SMP::ERROR_NOT_A_TUBE},
+    {"disk", TS::make_broken_disk(), SMP::Tube_defect::Wrong_boundary_count, SMP::ERROR_NOT_A_TUBE},
+    {"torus", TS::make_broken_torus(), SMP::Tube_defect::Wrong_boundary_count, SMP::ERROR_NOT_A_TUBE},
+    {"three_boundaries", TS::make_broken_three_boundaries(), SMP::Tube_defect::Wrong_boundary_count,
+     SMP::ERROR_NOT_A_TUBE},
+    {"genus_one", TS::make_broken_genus_one(), SMP::Tube_defect::Not_genus_zero, SMP::ERROR_NOT_A_TUBE},
+    {"two_components", TS::make_broken_two_components(), SMP::Tube_defect::Multiple_components, SMP::ERROR_NOT_A_TUBE},
   };
   for(const Case& c : cases)
   {
     const SMP::Tube_check_result api = api_verdict(c.soup);
     EXPECT_EQ(api.defect, c.defect) << c.name << ": " << api.message;
+    EXPECT_EQ(api.code, c.code) << c.name << ": " << api.message;
     const std::string path = std::string("hardening_") + c.name + ".off";
     ASSERT_TRUE(TS::write_soup_off(path, c.soup));
     const SMP::Tube_check_result from_file = file_verdict(path);
     EXPECT_EQ(from_file.defect, c.defect) << c.name << " from a file: " << from_file.message;
-    EXPECT_EQ(from_file.code, api.code) << c.name;
+    EXPECT_EQ(from_file.code, c.code) << c.name;
     // the tool prints the code's message and the check's, and writes nothing
     expect_rejected_by_tool(path, std::string(SMP::cylindrical_error_message(api.code)) + ": " + api.message);
     std::remove(path.c_str());
@@ -416,7 +420,9 @@ TEST(Hardening, OutOfRangeIndexInAnObjFile)
   write_text("hardening_bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 9\n");
   const SMP::Tube_check_result r = file_verdict("hardening_bad_index.obj");
   EXPECT_FALSE(r.is_valid());
-  EXPECT_TRUE(r.defect == SMP::Tube_defect::Invalid_face || r.code == SMP::ERROR_EMPTY_MESH) << r.message;
+  EXPECT_EQ(r.defect, SMP::Tube_defect::Invalid_face) << r.message;
+  EXPECT_EQ(r.code, SMP::ERROR_DEGENERATE_INPUT) << r.message;
+  EXPECT_NE(r.message.find("1 faces refer to a missing vertex"), std::string::npos) << r.message;
   expect_rejected_by_tool("hardening_bad_index.obj", r.message);
   std::remove("hardening_bad_index.obj");
 }
