@@ -1,9 +1,11 @@
 // Tests of the cut-and-glue baseline: the cut joins the two boundaries through the
 // interior; the planar stage is the rectangle, the cut's two sides on u = 0 and u = 1 at
 // bit-identical heights and the boundaries exactly on v = 0 and v = h; the glued map
-// passes the checker whenever it has no flips; the optimized map has no flips and no more
-// energy than the glued one; the parameterizer class returns that map or an error, never
-// a folded map.
+// has no flip, ARAP's too on these tubes, and passes the checker; the optimized map has no flips and no more
+// energy than the glued one; the parameterizer class returns that map, which the
+// independent oracle accepts.
+#include "independent_map_oracle.h"
+
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cut_and_glue_cylindrical_parameterizer_3.h>
@@ -88,8 +90,8 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
       const SMP::Cut_and_glue_stages s = SMP::cut_and_glue_cylindrical_stages(
         mesh, SMP::first_boundary_halfedge(mesh), method, SMP::parameters::cylinder_height(h));
       ASSERT_TRUE(s.planar.produced_map()) << name(shape, method) << ": " << s.planar.message;
-      if(method == Method::Mean_value_coordinates)
-        EXPECT_TRUE(s.planar.check.valid) << name(shape, method) << ": " << s.planar.check.message;
+      // valid with both methods on these tubes (measured for ARAP, Floater's theorem for MVC)
+      EXPECT_TRUE(s.planar.check.valid) << name(shape, method) << ": " << s.planar.check.message;
       ASSERT_EQ(s.planar_corner_uv.size(), 3 * num_faces(mesh));
       std::set<int> on_cut(s.cut.begin(), s.cut.end());
       std::map<int, std::set<double>> cut_heights, cut_sides;
@@ -100,10 +102,9 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
         {
           const int vertex = tube.faces[f][i];
           const std::array<double, 2>& uv = s.planar_corner_uv[3 * f + i];
-          // a valid planar map (always with mean value coordinates) stays in the rectangle
-          if(s.planar.check.valid)
-            EXPECT_TRUE(uv[0] >= 0.0 && uv[0] <= 1.0 && uv[1] >= 0.0 && uv[1] <= h)
-              << name(shape, method) << ": corner outside the rectangle";
+          // a valid planar map stays in the rectangle
+          EXPECT_TRUE(uv[0] >= 0.0 && uv[0] <= 1.0 && uv[1] >= 0.0 && uv[1] <= h)
+            << name(shape, method) << ": corner outside the rectangle";
           if(label[vertex] == CI::FIRST_BOUNDARY)
             EXPECT_EQ(uv[1], 0.0) << name(shape, method) << ": first boundary vertex " << vertex;
           if(label[vertex] == CI::SECOND_BOUNDARY)
@@ -114,7 +115,7 @@ TEST(CutAndGlue, PlanarStageIsTheRectangleWithMatchingSides)
             cut_heights[vertex].insert(uv[1]);
             cut_sides[vertex].insert(uv[0]);
           }
-          else if(s.planar.check.valid)
+          else
           {
             EXPECT_GT(uv[0], 0.0) << name(shape, method) << ": vertex " << vertex << " off the cut on u = 0";
             EXPECT_LT(uv[0], 1.0) << name(shape, method) << ": vertex " << vertex << " off the cut on u = 1";
@@ -153,25 +154,18 @@ TEST(CutAndGlue, GluedMapPassesTheCheckerWhenFlipFreeAndOptimizationImprovesIt)
         mesh, SMP::first_boundary_halfedge(mesh), method, SMP::parameters::cylinder_height(h));
       const std::string what = name(shape, method);
       ASSERT_TRUE(s.planar.produced_map()) << what << ": " << s.planar.message;
-      if(method == Method::Mean_value_coordinates)
-        EXPECT_EQ(s.planar.distortion.flipped_faces, 0u) << what << ": Floater's theorem";
-      if(s.planar.distortion.flipped_faces == 0)
-      {
-        EXPECT_TRUE(s.planar.check.valid) << what << ": " << s.planar.check.message;
-        ASSERT_TRUE(s.optimized.produced_map()) << what << ": " << s.optimized.message;
-        EXPECT_TRUE(s.optimized.check.valid) << what << ": " << s.optimized.check.message;
-        EXPECT_EQ(s.optimized.distortion.flipped_faces, 0u) << what;
-        EXPECT_LE(s.optimized.distortion.symmetric_stretch, s.planar.distortion.symmetric_stretch) << what;
-        EXPECT_LE(s.energy_after_global, s.energy_planar) << what;
-        EXPECT_LE(s.energy_optimized, s.energy_after_global) << what;
-        EXPECT_GE(s.optimization_sweeps, 1) << what;
-      }
-      else
-      {
-        EXPECT_FALSE(s.planar.check.valid) << what;
-        EXPECT_FALSE(s.optimized.produced_map()) << what << ": a folded start cannot be optimized fold-free";
-        EXPECT_EQ(s.optimized.code, SMP::ERROR_NO_1_TO_1_MAPPING) << what;
-      }
+      // Mean value coordinates by Floater's theorem; ARAP as measured on every generated
+      // tube at 1500 faces (where ARAP folds, on the dragon scan, test_cgal_scans.cpp pins
+      // the error)
+      EXPECT_EQ(s.planar.distortion.flipped_faces, 0u) << what;
+      EXPECT_TRUE(s.planar.check.valid) << what << ": " << s.planar.check.message;
+      ASSERT_TRUE(s.optimized.produced_map()) << what << ": " << s.optimized.message;
+      EXPECT_TRUE(s.optimized.check.valid) << what << ": " << s.optimized.check.message;
+      EXPECT_EQ(s.optimized.distortion.flipped_faces, 0u) << what;
+      EXPECT_LE(s.optimized.distortion.symmetric_stretch, s.planar.distortion.symmetric_stretch) << what;
+      EXPECT_LE(s.energy_after_global, s.energy_planar) << what;
+      EXPECT_LE(s.energy_optimized, s.energy_after_global) << what;
+      EXPECT_GE(s.optimization_sweeps, 1) << what;
     }
 }
 
@@ -189,7 +183,7 @@ TEST(CutAndGlue, StraightTubeIsNearlyIsometricAtItsConformalHeight)
   EXPECT_LT(s.optimized.distortion.symmetric_stretch, 1.01);
 }
 
-TEST(CutAndGlue, ParameterizerReturnsTheOptimizedStageOrAnError)
+TEST(CutAndGlue, ParameterizerReturnsTheOptimizedStage)
 {
   for(Method method : both_methods)
   {
@@ -202,14 +196,12 @@ TEST(CutAndGlue, ParameterizerReturnsTheOptimizedStageOrAnError)
     const SMP::Error_code code = SMP::parameterize(mesh, parameterizer, bhd, uv);
     const SMP::Cut_and_glue_stages s =
       SMP::cut_and_glue_cylindrical_stages(mesh, bhd, method, SMP::parameters::cylinder_height(2.0));
-    if(!s.optimized.produced_map())
-    {
-      EXPECT_NE(code, SMP::OK);
-      EXPECT_EQ(uv[*vertices(mesh).begin()], Kernel::Point_2(-7, -7)) << "a failed run leaves the maps untouched";
-      continue;
-    }
+    // both methods map the bent tube (a failed run's untouched maps: RejectsWhatIsNotATube)
     ASSERT_EQ(code, SMP::OK) << parameterizer.report().message;
+    ASSERT_TRUE(s.optimized.produced_map()) << s.optimized.message;
     EXPECT_TRUE(SMP::check_cylindrical_parameterization(mesh, bhd, uv, turns, 2.0).valid);
+    const auto oracle = independent_oracle::check_map_independently(mesh, bhd, uv, turns, 2.0);
+    EXPECT_TRUE(oracle.valid) << oracle.message;
     // the same computation: the class returns the optimized stage
     int index = 0;
     for(Mesh::Vertex_index v : vertices(mesh))
@@ -218,8 +210,9 @@ TEST(CutAndGlue, ParameterizerReturnsTheOptimizedStageOrAnError)
       EXPECT_EQ(uv[v].y(), s.optimized.map.v[index]);
       ++index;
     }
-    EXPECT_EQ(SMP::measure_cylindrical_distortion(mesh, uv, turns, 2.0).symmetric_stretch,
-              s.optimized.distortion.symmetric_stretch);
+    EXPECT_LT(SMP::measure_cylindrical_distortion(mesh, uv, turns, 2.0).symmetric_stretch,
+              s.planar.distortion.symmetric_stretch)
+      << "the optimization lowers the planar map's stretch";
   }
 }
 
