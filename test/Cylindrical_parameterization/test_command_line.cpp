@@ -1,8 +1,10 @@
-// Tests of the command-line tool as a user runs it: exit status 0 with a complete OBJ on
-// a tube, status 1 and no output at all on bad input or an unwritable path, status 2 on
-// bad options.
+// Tests of the command-line tool as a user runs it: exit status 0 with an OBJ that holds
+// the input's points and faces and a map that tiles the cylinder once, status 1 and no
+// output at all on bad input or an unwritable path, status 2 on bad options, and the same
+// map to the last digit whatever the solver's thread count.
 #include "broken_inputs.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
@@ -10,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -20,6 +24,7 @@
 namespace SMP = CGAL::Surface_mesh_parameterization;
 namespace TS = CGAL::Surface_mesh_parameterization::test_surfaces;
 using Mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // The tool's standard error for the running test: CTest runs tests in parallel in one folder.
 inline std::string stderr_file()
@@ -47,14 +52,46 @@ std::string read_file(const std::string& path)
   return s.str();
 }
 
-std::size_t count_lines_starting_with(const std::string& text, const std::string& prefix)
+/// The content of a map's OBJ: `v`, `vt` and `f` lines as numbers.
+struct Obj_content
 {
-  std::size_t n = 0;
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::array<std::array<long, 2>, 3>> f; // per corner: vertex, vt (1-based)
+  bool parsed = true;
+};
+
+Obj_content parse_obj(const std::string& text)
+{
+  Obj_content o;
   std::istringstream in(text);
   for(std::string line; std::getline(in, line);)
-    if(line.compare(0, prefix.size(), prefix) == 0)
-      ++n;
-  return n;
+  {
+    std::istringstream l(line);
+    std::string key;
+    l >> key;
+    if(key == "v")
+    {
+      std::array<double, 3> p;
+      o.parsed = o.parsed && static_cast<bool>(l >> p[0] >> p[1] >> p[2]);
+      o.v.push_back(p);
+    }
+    else if(key == "vt")
+    {
+      std::array<double, 2> t;
+      o.parsed = o.parsed && static_cast<bool>(l >> t[0] >> t[1]);
+      o.vt.push_back(t);
+    }
+    else if(key == "f")
+    {
+      std::array<std::array<long, 2>, 3> c;
+      char slash = 0;
+      for(auto& corner : c)
+        o.parsed = o.parsed && static_cast<bool>(l >> corner[0] >> slash >> corner[1]) && slash == '/';
+      o.f.push_back(c);
+    }
+  }
+  return o;
 }
 
 std::string write_tube(SMP::Tube_shape shape, int faces, const std::string& name)
@@ -78,9 +115,42 @@ TEST(CommandLine, MapsATubeAndWritesTheObjAndStats)
     const std::string obj = read_file("cli_knot_cyl.obj");
     Mesh mesh;
     CGAL::IO::read_polygon_mesh(input, mesh);
-    EXPECT_EQ(count_lines_starting_with(obj, "v "), num_vertices(mesh));
-    EXPECT_EQ(count_lines_starting_with(obj, "vt "), 3 * num_faces(mesh));
-    EXPECT_EQ(count_lines_starting_with(obj, "f "), num_faces(mesh));
+    const Obj_content o = parse_obj(obj);
+    ASSERT_TRUE(o.parsed) << method;
+    // the input's points, exactly, in its vertex order
+    ASSERT_EQ(o.v.size(), num_vertices(mesh));
+    for(auto v : vertices(mesh))
+      EXPECT_EQ(o.v[v.idx()], (std::array<double, 3>{mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()}));
+    // each input face, its corners in a rotation of its order, with vt 3f+1..3f+3
+    ASSERT_EQ(o.f.size(), num_faces(mesh));
+    ASSERT_EQ(o.vt.size(), 3 * num_faces(mesh));
+    double height = 0, twice_area = 0;
+    std::size_t f_index = 0;
+    for(auto f : faces(mesh))
+    {
+      std::vector<long> input_face;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
+        input_face.push_back(static_cast<long>(v.idx()) + 1);
+      const auto& c = o.f[f_index];
+      const auto at = std::find(input_face.begin(), input_face.end(), c[0][0]) - input_face.begin();
+      std::array<std::array<double, 2>, 3> t;
+      for(int i = 0; i < 3; ++i)
+      {
+        EXPECT_EQ(c[i][0], input_face[(at + i) % 3]) << method << ": face " << f_index;
+        EXPECT_EQ(c[i][1], static_cast<long>(3 * f_index + i + 1)) << method << ": face " << f_index;
+        t[i] = o.vt[3 * f_index + i];
+        height = std::max(height, t[i][1]);
+      }
+      // the lifted corners make a strictly positive triangle (exact predicate on the values written)
+      EXPECT_EQ(CGAL::orientation(Epick::Point_2(t[0][0], t[0][1]), Epick::Point_2(t[1][0], t[1][1]),
+                                  Epick::Point_2(t[2][0], t[2][1])),
+                CGAL::POSITIVE)
+        << method << ": face " << f_index;
+      twice_area += (t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[2][0] - t[0][0]) * (t[1][1] - t[0][1]);
+      ++f_index;
+    }
+    // the lifted faces tile the cylinder of one turn and height h once
+    EXPECT_NEAR(0.5 * twice_area, height, 1e-9 * height) << method;
     const std::string stats = read_file("cli_stats.json");
     EXPECT_NE(stats.find("\"flipped_faces\": 0,"), std::string::npos) << stats;
     EXPECT_NE(stats.find("\"height_automatic\": true"), std::string::npos);
@@ -184,8 +254,35 @@ TEST(CommandLine, ThreadsOptionAndHugePagesOptOut)
   EXPECT_NE(read_file("cli_threads.json").find("\"solver_threads\": 1,"), std::string::npos);
   ASSERT_EQ(run_tool(input + " --method harmonic -o cli_threads2.obj", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 "), 0)
     << read_file(stderr_file());
-  EXPECT_EQ(count_lines_starting_with(read_file("cli_threads2.obj"), "f "),
-            count_lines_starting_with(read_file("cli_threads.obj"), "f "));
+  // the same map, to the last digit, whatever the threads and pages
+  const std::string one_thread = read_file("cli_threads.obj"), default_threads = read_file("cli_threads2.obj");
+  EXPECT_FALSE(one_thread.empty());
+  EXPECT_TRUE(one_thread == default_threads) << "the two runs wrote different maps";
   for(const char* f : {"cli_threads.obj", "cli_threads2.obj", "cli_threads.json", "cli_threads.off"})
+    std::remove(f);
+}
+
+// CHOLMOD's supernodal factorization (above 100000 unknowns) runs its dense kernels on
+// the threads OpenBLAS is given: one and two threads must write the same map, to the
+// last digit (a supernodal Cholesky with a fixed ordering adds in the same order).
+TEST(CommandLine, OneAndTwoSolverThreadsWriteTheSameMap)
+{
+  Mesh mesh;
+  SMP::make_straight_tube(mesh, 1.0, 4.0, 320, 330); // 105280 interior vertices
+  ASSERT_GT(num_vertices(mesh) - 2 * 320, 100000u);
+  CGAL::IO::write_polygon_mesh("cli_big.off", mesh, CGAL::parameters::stream_precision(17));
+  for(const char* threads : {"1", "2"})
+  {
+    ASSERT_EQ(run_tool(std::string("cli_big.off --method harmonic --height 4 --quiet --threads ") + threads +
+                       " -o cli_big_" + threads + ".obj --stats-json cli_big_" + threads + ".json"),
+              0)
+      << read_file(stderr_file());
+    EXPECT_NE(read_file(std::string("cli_big_") + threads + ".json").find(std::string("\"solver_threads\": ") + threads + ","),
+              std::string::npos);
+  }
+  const std::string one = read_file("cli_big_1.obj"), two = read_file("cli_big_2.obj");
+  EXPECT_GT(one.size(), 1000000u);
+  EXPECT_TRUE(one == two) << "one and two solver threads wrote different maps";
+  for(const char* f : {"cli_big.off", "cli_big_1.obj", "cli_big_2.obj", "cli_big_1.json", "cli_big_2.json"})
     std::remove(f);
 }
