@@ -96,8 +96,14 @@ TEST(CylindricalParameterizer, StraightCylinderIsTheAnalyticMap)
     worst_u = std::max(worst_u, std::abs(du - std::round(du)));
     worst_v = std::max(worst_v, std::abs(m.uv[v].y() - p.z() / radius));
   }
-  EXPECT_LT(worst_u, 0.01) << "u differs from the analytic angle by more than 1% of a turn";
-  EXPECT_LT(worst_v, 0.01 * length / radius);
+  // The analytic map is the exact minimum of the discrete energy: the mesh's rotations
+  // and its mirror through each vertex's meridian fix u = angle / 2 pi, and every band
+  // between two rings being the same, Jensen's inequality spaces the rings evenly, v = z / R.
+  // What is left is the optimizer's stop: the global Newton method stops once its decrement
+  // falls below 1e-10 of the energy, a relative distance of sqrt(1e-10) = 1e-5 to the
+  // minimum (quadratic convergence leaves it near 5e-9, measured).
+  EXPECT_LT(worst_u, 1e-5) << "u differs from the analytic angle by more than 1e-5 of a turn";
+  EXPECT_LT(worst_v, 1e-5 * length / radius);
 }
 
 TEST(CylindricalParameterizer, BoundaryRowsAreExact)

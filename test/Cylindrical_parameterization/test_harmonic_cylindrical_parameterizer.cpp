@@ -90,9 +90,14 @@ TEST(HarmonicCylindricalParameterizer, StraightCylinderIsTheAnalyticMap)
     ASSERT_EQ(parameterizer.parameterize(t.mesh, SMP::first_boundary_halfedge(t.mesh), t.uv), SMP::OK);
     const auto d = SMP::measure_cylindrical_distortion(t.mesh, t.uv, t.turns, length / radius);
     EXPECT_NEAR(d.symmetric_stretch, 1.0, 0.01);
+    // Exact by symmetry: every band between two rings is the same, so the harmonic v is
+    // linear in the ring, v = z / R; each vertex's star is mirror-symmetric about its
+    // meridian, so u = angle / 2 pi is discrete-harmonic (and the twist of least energy 0).
+    // What is left is the rounding of the sparse solve, about cond(L) eps scale with
+    // cond(L) ~ (2 n_along / pi)^2 ~ 1e3: 1e-13 (measured 4e-13 at most); 1e-11 allows 25x.
     const auto error = analytic_error(t, radius);
-    EXPECT_LT(error.first, 1e-3);
-    EXPECT_LT(error.second, 1e-2);
+    EXPECT_LT(error.first, 1e-11);
+    EXPECT_LT(error.second, 1e-11 * length / radius);
   }
 }
 
