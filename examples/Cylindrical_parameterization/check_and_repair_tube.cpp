@@ -1,5 +1,6 @@
 // Input checks: why a mesh is not a tube, and the paper's repair of the one defect that
-// can be repaired (an interior edge joining two vertices of one boundary).
+// can be repaired (an interior edge joining two vertices of one boundary). The program
+// fails (exit status 1) unless each verdict is the one it shows.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
@@ -19,7 +20,10 @@ int main()
   // A disk is not a tube: the check says how many boundaries it found.
   Mesh disk;
   CGAL::make_grid(3, 3, disk, true);
-  std::cout << "grid: " << SMP::check_tubular_mesh(disk).message << "\n";
+  const SMP::Tube_check_result grid = SMP::check_tubular_mesh(disk);
+  std::cout << "grid: " << grid.message << "\n";
+  if(grid.defect != SMP::Tube_defect::Wrong_boundary_count || grid.code != SMP::ERROR_NOT_A_TUBE)
+    return 1;
 
   // An ear: a triangle hung below the first boundary, all three of its vertices on that
   // boundary; its edge between vertices 0 and 1 now joins two vertices of one boundary.
@@ -30,10 +34,9 @@ int main()
   CGAL::Euler::add_face(std::array<Mesh::Vertex_index, 3>{v1, v0, tube.add_vertex(below)}, tube);
   const SMP::Tube_check_result before = SMP::check_tubular_mesh(tube);
   std::cout << "tube with an ear: " << before.message << "\n";
-  if(before.is_repairable())
-  {
-    const std::size_t split = SMP::repair_tubular_mesh(tube);
-    std::cout << "repaired by splitting " << split << " edges: " << SMP::check_tubular_mesh(tube).message << "\n";
-  }
-  return SMP::check_tubular_mesh(tube).is_valid() ? 0 : 1;
+  if(!before.is_repairable() || before.code != SMP::ERROR_EDGE_JOINS_ONE_BOUNDARY)
+    return 1;
+  const std::size_t split = SMP::repair_tubular_mesh(tube);
+  std::cout << "repaired by splitting " << split << " edges: " << SMP::check_tubular_mesh(tube).message << "\n";
+  return split >= 1 && SMP::check_tubular_mesh(tube).is_valid() ? 0 : 1;
 }
