@@ -123,15 +123,16 @@ constexpr int sentinel_turns = 77;
 /// What a method may answer on a valid tube besides OK.
 enum class May_fail
 {
-  /// never: the linear map with positive weights at a fixed height is bijective by
-  /// Tutte's and Floater's theorems, and the input check has refused every mesh they
-  /// do not cover (degenerate faces, non-manifold, not a tube)
+  /// never, at a fixed height: the linear map with positive weights is bijective by
+  /// Tutte's and Floater's theorems once the input check has refused what they do not
+  /// cover (degenerate faces, non-manifold, not a tube); the progressive method places
+  /// every vertex in its kernel from a valid base (no failure in 220 s of mutations)
   Never,
   /// only ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: the conformal modulus (automatic height) of a
   /// flattened or sliver-filled tube may not be a positive number
   Automatic_height,
-  /// any error: cotangent weights fold on obtuse triangles, the progressive method may
-  /// refuse a hostile tube; a failure must only leave the maps untouched
+  /// any error: cotangent weights fold on obtuse triangles; a failure must only leave
+  /// the maps untouched
   Any_error
 };
 
@@ -235,7 +236,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     SMP::Cylindrical_parameterizer_3<Mesh, Turns_map> progressive(
       turns, SMP::parameters::cylinder_height(2.0).automatic_cylinder_height(!automatic));
-    map_and_check(mesh, progressive, uv, turns, "progressive", May_fail::Any_error);
+    map_and_check(mesh, progressive, uv, turns, "progressive", automatic ? May_fail::Never : May_fail::Automatic_height);
   }
   return 0;
 }
