@@ -341,7 +341,7 @@ const std::vector<Invalid_case>& cases()
        m.v[idx(boundary_vertex(false))] = std::nextafter(m.h, 0.0);
        return m;
      },
-     "of the second boundary has v", "boundary mapped to v = h is off its row", 0},
+     "of the second boundary has v = 2.9999999999999996, not h = 3", "boundary mapped to v = h is off its row", 0},
     {"a zero-area face", zero_area_face, "is not positively oriented", "1 lifted faces are not", 1},
   };
   return table;
