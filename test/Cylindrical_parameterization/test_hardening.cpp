@@ -415,14 +415,14 @@ TEST(Hardening, EveryBrokenTubeIsRejectedByTheToolWithItsMessage)
 
 TEST(Hardening, OutOfRangeIndexInAnObjFile)
 {
-  // OFF readers refuse an index past the vertices (a case above); an OBJ index is read
-  // as it is and the soup check names it.
+  // CGAL's OBJ reader refuses an index past the vertices, as the OFF readers do (a case
+  // above): the file is unreadable, not a soup with a bad face.
   write_text("hardening_bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 9\n");
   const SMP::Tube_check_result r = file_verdict("hardening_bad_index.obj");
   EXPECT_FALSE(r.is_valid());
-  EXPECT_EQ(r.defect, SMP::Tube_defect::Invalid_face) << r.message;
-  EXPECT_EQ(r.code, SMP::ERROR_DEGENERATE_INPUT) << r.message;
-  EXPECT_NE(r.message.find("1 faces refer to a missing vertex"), std::string::npos) << r.message;
+  EXPECT_EQ(r.defect, SMP::Tube_defect::Empty_mesh) << r.message;
+  EXPECT_EQ(r.code, SMP::ERROR_EMPTY_MESH) << r.message;
+  EXPECT_NE(r.message.find("not a valid OBJ file"), std::string::npos) << r.message;
   expect_rejected_by_tool("hardening_bad_index.obj", r.message);
   std::remove("hardening_bad_index.obj");
 }
