@@ -91,11 +91,14 @@ target_link_libraries(cylindrical_programs INTERFACE CGAL::Cylindrical_parameter
 if(CYLINDRICAL_BUILD_TOOLS OR CYLINDRICAL_BUILD_TESTS OR CYLINDRICAL_BUILD_BENCHMARKS)
   add_subdirectory(tools) # the tests and benchmarks run the tool
 endif()
+# before the examples: their add_test() registers nothing in a folder added earlier
+if(CYLINDRICAL_BUILD_TESTS OR CYLINDRICAL_BUILD_EXAMPLES)
+  enable_testing()
+endif()
 if(CYLINDRICAL_BUILD_EXAMPLES)
   add_subdirectory(examples/Cylindrical_parameterization)
 endif()
 if(CYLINDRICAL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test/Cylindrical_parameterization)
   add_subdirectory(test/fuzz)
   include(test/consumer_tests.cmake)
