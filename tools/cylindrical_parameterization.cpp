@@ -214,6 +214,7 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
     SMP::Harmonic_cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
       turns, SMP::parameters::cylinder_height(options.height)
                .automatic_cylinder_height(options.automatic_height)
+               .optimal_cylinder_height(options.optimal_height)
                .cylindrical_weights(weights));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
     report = parameterizer.report();
@@ -224,6 +225,7 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
     SMP::Cylindrical_parameterizer_3<Mesh, decltype(turns)> parameterizer(
       turns, SMP::parameters::cylinder_height(options.height)
                .automatic_cylinder_height(options.automatic_height)
+               .optimal_cylinder_height(options.optimal_height)
                .refresh_factor(options.refresh_factor)
                .progress_callback(std::function<bool(double)>(std::ref(bar))));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
@@ -242,6 +244,7 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
                                                               options.angle_origin[2])));
 
   summary.height = report.height;
+  summary.height_mode = report.height_mode;
   summary.vertices = num_vertices(mesh);
   summary.faces = num_faces(mesh);
   summary.distortion = report.distortion;
@@ -282,8 +285,9 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
        << summary.distortion.symmetric_stretch;
   outcome.message = said.str();
   if(!options.quiet && !options.batch())
-    std::cerr << "mapped " << summary.faces << " faces onto the cylinder of height " << summary.height
-              << " (" << options.method << "): symmetric stretch " << summary.distortion.symmetric_stretch
+    std::cerr << "mapped " << summary.faces << " faces onto the cylinder of height " << summary.height << " ("
+              << height_mode_description(summary.height_mode, options.method) << "; " << options.method
+              << "): symmetric stretch " << summary.distortion.symmetric_stretch
               << ", L2 stretch " << summary.distortion.l2_stretch << ", " << summary.distortion.flipped_faces
               << " flipped faces, " << total << " s\nwrote " << options.output << "\n";
   return 0;
