@@ -133,11 +133,9 @@ int main(int argc, char** argv)
   CGAL::Surface_mesh<Point> small;
   SMP::make_tube(SMP::Tube_shape::Straight, 6, 3, small);
   write_vtp(polydata_of(small), folder + "/valid_straight_6x3_appended_zlib.vtp");
-  auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
-  legacy->SetInputData(polydata_of(small));
-  legacy->SetFileName((folder + "/valid_straight_6x3_legacy.vtk").c_str());
-  legacy->Write();
   write_broken_vtk_files(small, folder);
+  // legacy .vtk seeds stay out: mutated, they crash VTK's legacy reader (open_findings/)
+  std::remove((folder + "/broken_unstructured.vtk").c_str());
 #endif
   return 0;
 }
