@@ -41,10 +41,9 @@ target_include_directories(CGAL_Cylindrical_parameterization INTERFACE
 target_compile_features(CGAL_Cylindrical_parameterization INTERFACE cxx_std_17)
 # libpng: the PNG pictures of the IO headers (the geometry image itself needs no image library).
 find_package(PNG REQUIRED)
-# CGAL::CGAL is an alias: spelled out for the installed target, which would name the
-# aliased target otherwise.
-target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE
-  $<BUILD_INTERFACE:CGAL::CGAL> $<INSTALL_INTERFACE:CGAL::CGAL> Eigen3::Eigen PNG::PNG)
+# (The export names CGAL::CGAL by its target, CGAL, which the package config's
+# find_dependency(CGAL) defines.)
+target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen PNG::PNG)
 # CGAL's own planar parameterizers (mean value, ARAP: the cut-and-glue baseline) compile
 # their default Eigen solvers only with CGAL's Eigen switch, as CGAL::Eigen3_support sets it.
 target_compile_definitions(CGAL_Cylindrical_parameterization INTERFACE CGAL_EIGEN3_ENABLED)
