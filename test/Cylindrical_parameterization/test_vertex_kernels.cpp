@@ -4,6 +4,7 @@
 // Compiles standalone (from the project root):
 //   g++ -std=c++17 -O2 -Iinclude -I/usr/include/eigen3 <this file>
 //       -lgtest -lgtest_main -lgmp -lmpfr -pthread
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <random>
 #include <vector>
@@ -205,6 +207,54 @@ double reference_face_energy(const Vec2& p0, const Vec2& p1, const Vec2& p2,
 } // namespace
 
 // ------------------------------------------------------------------------ Star_kernel
+
+// The sign of a lifted face, corners at (u[i] + lift[i], v[i]), against a reference in
+// rational arithmetic written here from the definition. The triangles are nearly or exactly
+// degenerate, with corners several turns apart, where evaluating on the rounded unrolled
+// points (2 pi (u + k), v) in doubles gets the sign wrong; the test counts those cases to
+// show it exercises them.
+TEST(CylinderDomainTraits, LiftedOrientationIsExactOnTheUsersCoordinates)
+{
+  using Traits = CGAL::Surface_mesh_parameterization::Cylinder_domain_traits;
+  using Q = CGAL::Exact_rational;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> turns(-3, 3);
+  int rounded_sign_wrong = 0, degenerate = 0;
+  for(int trial = 0; trial < 20000; ++trial)
+  {
+    const std::array<int, 3> lift{{turns(rng), turns(rng), turns(rng)}};
+    std::array<double, 3> u{{unit(rng), unit(rng), 0}}, v{{unit(rng), unit(rng), 0}};
+    // the third corner on the line through the first two (in the lifted plane), then
+    // rounded to a double and nudged by a few ulps, or a dyadic exactly collinear case
+    const double x0 = u[0] + lift[0], x1 = u[1] + lift[1];
+    const double t = std::ldexp(std::floor(unit(rng) * 64), -5) - 0.5;
+    double x2 = x0 + t * (x1 - x0);
+    v[2] = v[0] + t * (v[1] - v[0]);
+    u[2] = x2 - lift[2];
+    u[2] = u[2] - std::floor(u[2]);
+    const int nudge = static_cast<int>(unit(rng) * 7) - 3;
+    for(int k = 0; k < std::abs(nudge); ++k)
+      u[2] = std::nextafter(u[2], nudge > 0 ? 2.0 : -1.0);
+    const std::array<int, 3> lifted_turns{{lift[0], lift[1], static_cast<int>(std::floor(x2 - u[2] + 0.5))}};
+    const Q ex1 = Q(u[1]) + lifted_turns[1] - Q(u[0]) - lifted_turns[0];
+    const Q ex2 = Q(u[2]) + lifted_turns[2] - Q(u[0]) - lifted_turns[0];
+    const CGAL::Sign reference = CGAL::sign(ex1 * (Q(v[2]) - Q(v[0])) - ex2 * (Q(v[1]) - Q(v[0])));
+    EXPECT_EQ(Traits::lifted_orientation(u, lifted_turns, v), reference) << "trial " << trial;
+    if(reference == CGAL::ZERO) ++degenerate;
+    const double period = Traits::unrolled_period();
+    const double r0 = period * (u[0] + lifted_turns[0]), r1 = period * (u[1] + lifted_turns[1]),
+                 r2 = period * (u[2] + lifted_turns[2]);
+    const double rounded = (r1 - r0) * (v[2] - v[0]) - (r2 - r0) * (v[1] - v[0]);
+    if(CGAL::sign(rounded) != reference) ++rounded_sign_wrong;
+  }
+  std::printf("lifted orientation: %d exactly degenerate faces, %d of 20000 signs wrong when rounded\n",
+              degenerate, rounded_sign_wrong);
+  EXPECT_GT(rounded_sign_wrong, 100); // the cases are hard ones
+  EXPECT_GT(degenerate, 10);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(Traits::lifted_orientation({{0.1, nan, 0.3}}, {{0, 0, 0}}, {{0, 1, 0}}), CGAL::COLLINEAR);
+}
 
 TEST(StarKernel, RegularConvexRing)
 {

@@ -180,14 +180,7 @@ void map_and_check(Mesh& mesh, Parameterizer& parameterizer, UV_map uv, Turns_ma
   const independent_oracle::Sampling sampling{1000, 14, 33, 17};
   const independent_oracle::Oracle_verdict oracle =
     independent_oracle::check_map_independently(mesh, border, uv, turns, report.height, sampling);
-  // Open finding (test/fuzz/open_findings/progressive_flattened_face_sign.off): on a
-  // flattened tube the progressive map has a face that the package's checker, which tests
-  // orientation on (2 pi u, v) in doubles, accepts and the exact oracle finds not positive.
-  // Until the checker decides the sign exactly on the user's (u + k, v), that disagreement
-  // is printed for the progressive method, not fatal; for the linear map it is a finding.
-  if(!oracle.valid && std::string(method) == "progressive")
-    std::fprintf(stderr, "fuzz_tube_file: OPEN FINDING (progressive, see open_findings/): %s\n", oracle.message.c_str());
-  else if(!oracle.valid)
+  if(!oracle.valid)
     finding(std::string(method) + " returned OK but the independent oracle says: " + oracle.message);
 }
 

@@ -8,8 +8,12 @@
 
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
 
+#include <CGAL/Exact_rational.h>
+#include <CGAL/enum.h>
+
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
@@ -70,6 +74,35 @@ struct Cylinder_domain_traits
 
   /// \brief the unrolled (Euclidean) point `(2π u, v)` of a lifted `(u, v)`.
   static std::array<double, 2> unroll(double u, double v) { return {unrolled_period() * u, v}; }
+
+  /// \brief the orientation of the lifted triangle whose corner `i` lies at
+  /// `(u[i] + lift[i], v[i])`, decided exactly: neither `u[i] + lift[i]` nor the
+  /// determinant is rounded. This is the sign every validity decision of the package
+  /// uses, on the coordinates the user reads. `COLLINEAR` if a coordinate is not finite.
+  static CGAL::Orientation lifted_orientation(const std::array<double, 3>& u, const std::array<int, 3>& lift,
+                                              const std::array<double, 3>& v)
+  {
+    for(int i = 0; i < 3; ++i)
+      if(!std::isfinite(u[i]) || !std::isfinite(v[i]))
+        return CGAL::COLLINEAR;
+    const double a1 = u[1] - u[0], a2 = u[2] - u[0];
+    const double x1 = a1 + double(lift[1] - lift[0]), x2 = a2 + double(lift[2] - lift[0]);
+    const double y1 = v[1] - v[0], y2 = v[2] - v[0];
+    const double det = x1 * y2 - x2 * y1;
+    // Forward error of the four roundings before the products is below
+    // 4 eps/2 ((|x1| + |a1|) |y2| + (|x2| + |a2|) |y1|) to first order; twice that, plus
+    // the smallest normal number for underflow, is a safe static filter.
+    const double bound = 4 * std::numeric_limits<double>::epsilon() *
+                           ((std::abs(x1) + std::abs(a1)) * std::abs(y2) + (std::abs(x2) + std::abs(a2)) * std::abs(y1)) +
+                         (std::numeric_limits<double>::min)();
+    if(det > bound) return CGAL::POSITIVE;
+    if(det < -bound) return CGAL::NEGATIVE;
+    typedef CGAL::Exact_rational FT;
+    const FT ex1 = FT(u[1]) - FT(u[0]) + (lift[1] - lift[0]);
+    const FT ex2 = FT(u[2]) - FT(u[0]) + (lift[2] - lift[0]);
+    const FT ey1 = FT(v[1]) - FT(v[0]), ey2 = FT(v[2]) - FT(v[0]);
+    return CGAL::sign(ex1 * ey2 - ex2 * ey1);
+  }
 };
 
 namespace internal {
@@ -97,6 +130,16 @@ inline std::array<std::array<double, 2>, 3> unrolled_face(const Tube_mesh& mesh,
   for(int i = 0; i < 3; ++i)
     p[i] = Cylinder_domain_traits::unroll(lu[i], map.v[t[i]]);
   return p;
+}
+
+/// The exact orientation of face `f` lifted from its first corner, as the user reads it:
+/// corners at `(u0, v0)`, `(u1 + k0, v1)`, `(u2 + k0 + k1, v2)`.
+inline CGAL::Orientation lifted_face_orientation(const Tube_mesh& mesh, const Cylindrical_map& map, int f)
+{
+  const Triangle& t = mesh.faces[f];
+  const int k0 = map.turns[3 * f], k1 = map.turns[3 * f + 1];
+  return Cylinder_domain_traits::lifted_orientation({map.u[t[0]], map.u[t[1]], map.u[t[2]]}, {0, k0, k0 + k1},
+                                                    {map.v[t[0]], map.v[t[1]], map.v[t[2]]});
 }
 
 /// The sum of the unrolled u-lengths of the three halfedges of face `f`; 0 in a valid map.

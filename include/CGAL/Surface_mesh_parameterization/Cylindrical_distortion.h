@@ -65,11 +65,15 @@ inline Cylindrical_distortion measure_distortion(const Tube_mesh& mesh, const Cy
     // difference cancels to zero or below on a nearly degenerate surface triangle.
     const double area_ratio = m.surface_area / m.parameter_area;
     const double det = area_ratio * area_ratio;
-    if(!(m.parameter_area > 0) || !(det > 0) || !std::isfinite(m.a + m.c))
+    // Flipped is decided exactly, as the checker decides it; a positive face whose area
+    // rounds to zero has no finite measure and is left out of the averages.
+    if(lifted_face_orientation(mesh, map, f) != CGAL::POSITIVE)
     {
       ++d.flipped_faces;
       continue;
     }
+    if(!(m.parameter_area > 0) || !(det > 0) || !std::isfinite(m.a + m.c))
+      continue;
     inverse += w * 0.5 * (m.a + m.c) / det;
     symmetric += w * 0.25 * (m.a + m.c) * (1 + 1 / det);
     const double big = m.largest_singular_value(), small = m.smallest_singular_value();

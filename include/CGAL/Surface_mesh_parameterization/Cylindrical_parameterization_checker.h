@@ -8,7 +8,6 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -37,19 +36,11 @@ struct Cylindrical_map_check
 namespace internal {
 namespace Cylindrical {
 
-/// Exact orientation of the unrolled triangle: the sign the package's invariants use.
-inline CGAL::Orientation unrolled_orientation(const std::array<std::array<double, 2>, 3>& p)
-{
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  return K::Orientation_2()(K::Point_2(p[0][0], p[0][1]), K::Point_2(p[1][0], p[1][1]),
-                            K::Point_2(p[2][0], p[2][1]));
-}
-
 inline int count_non_positive_faces(const Tube_mesh& mesh, const Cylindrical_map& map)
 {
   int count = 0;
   for(int f = 0; f < mesh.number_of_faces(); ++f)
-    if(unrolled_orientation(unrolled_face(mesh, map, f)) != CGAL::POSITIVE)
+    if(lifted_face_orientation(mesh, map, f) != CGAL::POSITIVE)
       ++count;
   return count;
 }
@@ -96,12 +87,12 @@ inline Cylindrical_map_check check_map(const Tube_mesh& mesh, const Cylindrical_
     const int winding = map.turns[3 * f] + map.turns[3 * f + 1] + map.turns[3 * f + 2];
     if(winding != 0)
       fail("face " + std::to_string(f) + " winds " + std::to_string(winding) + " times around the cylinder");
-    const auto p = unrolled_face(mesh, map, f);
-    if(unrolled_orientation(p) != CGAL::POSITIVE)
+    if(lifted_face_orientation(mesh, map, f) != CGAL::POSITIVE)
     {
       ++result.non_positive_faces;
       fail("face " + std::to_string(f) + " is not positively oriented (fold-over or degenerate)");
     }
+    const auto p = unrolled_face(mesh, map, f);
     result.total_area += 0.5 * ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
                                 (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])) /
                          Cylinder_domain_traits::unrolled_period();

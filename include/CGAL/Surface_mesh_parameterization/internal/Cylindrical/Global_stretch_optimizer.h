@@ -23,7 +23,6 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_GLOBAL_STRETCH_OPTIMIZER_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
-#include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
 
@@ -732,20 +731,17 @@ private:
 
   // --- the verified state ---
 
-  /// Every face positive with the exact predicate, lifted as the public checker lifts it.
+  /// Every face positive with the exact predicate on the user's coordinates, as the public
+  /// checker decides it.
   bool verify() const
   {
     for(int f : m_ids)
     {
       const Triangle& t = m_faces[f];
-      const double u0 = m_u[t[0]], u1 = m_u[t[1]], u2 = m_u[t[2]];
-      const double l0 = u0;
-      const double l1 = Cylinder_domain_traits::lift(l0, u0, u1, m_offsets[3 * f + 1] - m_offsets[3 * f]);
-      const double l2 = Cylinder_domain_traits::lift(l1, u1, u2, m_offsets[3 * f + 2] - m_offsets[3 * f + 1]);
-      const std::array<std::array<double, 2>, 3> p = {Cylinder_domain_traits::unroll(l0, m_v[t[0]]),
-                                                      Cylinder_domain_traits::unroll(l1, m_v[t[1]]),
-                                                      Cylinder_domain_traits::unroll(l2, m_v[t[2]])};
-      if(unrolled_orientation(p) != CGAL::POSITIVE)
+      const int o = m_offsets[3 * f];
+      if(Cylinder_domain_traits::lifted_orientation({m_u[t[0]], m_u[t[1]], m_u[t[2]]},
+                                                    {0, m_offsets[3 * f + 1] - o, m_offsets[3 * f + 2] - o},
+                                                    {m_v[t[0]], m_v[t[1]], m_v[t[2]]}) != CGAL::POSITIVE)
         return false;
     }
     return true;

@@ -210,6 +210,33 @@ private:
 
   static int index_of(const Triangle& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); }
 
+  /// Whether every face of `star` stays strictly positive, decided exactly on the stored
+  /// (u, v) as the checker decides it, once `vertex` is moved as `move_vertex(vertex, du, v)`
+  /// would move it: a point inside the kernel of the relative, unrolled ring can still
+  /// round to a face of the wrong sign in the user's coordinates.
+  bool stays_positive(int vertex, const Vertex_star& star, double du, double v) const
+  {
+    const double lifted = m_u[vertex] + du;
+    const double wrapped = Cylinder_domain_traits::wrap(lifted);
+    const int turns = static_cast<int>(std::lround(lifted - wrapped));
+    for(int f : star.faces)
+    {
+      const Triangle& t = m_replay->face(f);
+      std::array<double, 3> u, height;
+      std::array<int, 3> lift;
+      for(int i = 0; i < 3; ++i)
+      {
+        const bool moved = (t[i] == vertex);
+        u[i] = moved ? wrapped : m_u[t[i]];
+        height[i] = moved ? v : m_v[t[i]];
+        lift[i] = m_offset[3 * f + i] + (moved ? turns : 0);
+      }
+      if(Cylinder_domain_traits::lifted_orientation(u, lift, height) != CGAL::POSITIVE)
+        return false;
+    }
+    return true;
+  }
+
   /// The 1-ring of `vertex` lifted next to it: x in unrolled units relative to the
   /// vertex, y = v.
   void lift_ring(int vertex, const Vertex_star& star, Lifted_ring& ring) const
@@ -243,9 +270,12 @@ private:
     const Local_optimization_result r = m_optimizer.optimize(m_ring, start);
     if(!(r.energy_after < r.energy_before) || r.point == start)
       return false;
-    m_last_decrease = r.energy_before - r.energy_after;
     const double v = (m_mesh.boundary[vertex] == INTERIOR) ? r.point[1] : m_v[vertex];
-    move_vertex(vertex, r.point[0] / Cylinder_domain_traits::unrolled_period(), v);
+    const double du = r.point[0] / Cylinder_domain_traits::unrolled_period();
+    if(!stays_positive(vertex, m_star, du, v))
+      return false;
+    m_last_decrease = r.energy_before - r.energy_after;
+    move_vertex(vertex, du, v);
     return true;
   }
 
@@ -536,7 +566,12 @@ private:
 
     m_replay->ordered_star(s.removed, m_star);
     lift_ring(s.removed, m_star, m_ring);
-    const Kernel_placement placement = m_kernel.place(m_ring);
+    const bool on_boundary = (m_mesh.boundary[s.removed] != INTERIOR);
+    const auto stays_valid = [&](const Vec2& p) {
+      return stays_positive(s.removed, m_star, p[0] / Cylinder_domain_traits::unrolled_period(),
+                            on_boundary ? m_v[s.kept] : p[1]);
+    };
+    const Kernel_placement placement = m_kernel.place(m_ring, stays_valid);
     if(!placement.placed())
     {
       message = "vertex " + std::to_string(s.removed) + " found no position inside its 1-ring's kernel";
@@ -544,7 +579,7 @@ private:
     }
     if(placement.status == KERNEL_PLACED_EXACT)
       ++m_statistics.exact_placements;
-    const double v = (m_mesh.boundary[s.removed] == INTERIOR) ? placement.point[1] : m_v[s.kept];
+    const double v = on_boundary ? m_v[s.kept] : placement.point[1];
     move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v);
     return OK;
   }

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -75,6 +76,27 @@ inline bool is_strictly_inside_kernel(const Lifted_ring& ring, const Vec2& p)
   return true;
 }
 
+/// \brief a test a placement must pass besides the ring's own exact test: a non-owning
+/// reference to a callable `bool(const Vec2&)`; the default accepts every point.
+///
+/// The ring is lifted in relative unrolled coordinates, so a point inside its kernel can
+/// still give a face of the wrong sign once it is stored, rounded, in the user's `(u, v)`;
+/// the caller passes the test of the stored coordinates here.
+class Placement_test
+{
+public:
+  Placement_test() = default;
+  template <class F, class = std::enable_if_t<!std::is_same<std::decay_t<F>, Placement_test>::value>>
+  Placement_test(const F& f)
+    : m_object(&f), m_call([](const void* o, const Vec2& p) { return (*static_cast<const F*>(o))(p); })
+  {}
+  bool operator()(const Vec2& p) const { return m_call == nullptr || m_call(m_object, p); }
+
+private:
+  const void* m_object = nullptr;
+  bool (*m_call)(const void*, const Vec2&) = nullptr;
+};
+
 /// Which way `Star_kernel::place` found its point.
 enum Kernel_placement_status
 {
@@ -119,10 +141,12 @@ struct Kernel_placement
 class Star_kernel
 {
 public:
-  /// \brief the placement of the centre of `ring`.
+  /// \brief the placement of the centre of `ring`, a point inside its kernel that also
+  /// passes `also_accept`.
   /// \pre for an open fan, `points.back()[1] == points.front()[1]`.
-  Kernel_placement place(const Lifted_ring& ring)
+  Kernel_placement place(const Lifted_ring& ring, Placement_test also_accept = Placement_test())
   {
+    m_also_accept = also_accept;
     m_polygon.clear();
     if(ring.number_of_faces() == 0) return Kernel_placement();
     for(const Vec2& a : ring.points)
@@ -193,7 +217,7 @@ private:
       // area / diameter estimates the width of the kernel.
       if(area > relative_width_threshold() * size * diameter) {
         const Vec2 c{{o[0] + r[0] + cx / (3.0 * a2), o[1] + r[1] + cy / (3.0 * a2)}};
-        if(is_strictly_inside_kernel(ring, c)) {
+        if(accepts(ring, c)) {
           for(const Vec2& v : m_a) m_polygon.push_back(Vec2{{o[0] + v[0], o[1] + v[1]}});
           Kernel_placement result;
           result.point = c;
@@ -337,9 +361,9 @@ private:
   }
 
   // Tries p and the doubles within `ulps` steps of it in each coordinate.
-  static bool try_around(const Lifted_ring& ring, const Vec2& p, int ulps, Kernel_placement& result)
+  bool try_around(const Lifted_ring& ring, const Vec2& p, int ulps, Kernel_placement& result)
   {
-    if(is_strictly_inside_kernel(ring, p)) {
+    if(accepts(ring, p)) {
       result.point = p;
       result.status = KERNEL_PLACED_EXACT;
       return true;
@@ -348,13 +372,18 @@ private:
       for(int j = -ulps; j <= ulps; ++j) {
         if((i == 0 && j == 0) || (!ring.closed && j != 0)) continue; // a fan stays on its line
         const Vec2 q{{step(p[0], i), step(p[1], j)}};
-        if(is_strictly_inside_kernel(ring, q)) {
+        if(accepts(ring, q)) {
           result.point = q;
           result.status = KERNEL_PLACED_EXACT;
           return true;
         }
       }
     return false;
+  }
+
+  bool accepts(const Lifted_ring& ring, const Vec2& p) const
+  {
+    return is_strictly_inside_kernel(ring, p) && m_also_accept(p);
   }
 
   static double step(double x, int k)
@@ -400,7 +429,7 @@ private:
     }
     if(ok && hi - lo > relative_width_threshold() * size) {
       const Vec2 c{{0.5 * (lo + hi), y0}};
-      if(is_strictly_inside_kernel(ring, c)) {
+      if(accepts(ring, c)) {
         m_polygon.push_back(Vec2{{lo, y0}});
         m_polygon.push_back(Vec2{{hi, y0}});
         Kernel_placement result;
@@ -454,6 +483,7 @@ private:
   std::vector<Exact_line> m_lines;
   std::vector<Exact_vertex> m_ea, m_eb;
   std::vector<CGAL::Sign> m_signs;
+  Placement_test m_also_accept;
 };
 
 /// \brief `Star_kernel::place` with a per-thread `Star_kernel`.
