@@ -308,4 +308,70 @@ TEST(VTKFiles, BrokenFilesAreRefusedWithTheirCodeAndSilently)
   expect_refused(scratch("missing.vtp"), SMP::ERROR_EMPTY_MESH, "cannot open");
 }
 
+// A legacy file cut inside its FIELD arrays (the fuzzer's input that crashed VTK's legacy
+// reader, then in the caller's process): refused with its code, the process goes on, and
+// a good file reads after it.
+TEST(VTKFiles, LegacyFileCutInsideItsFieldDataIsRefused)
+{
+  Mesh mesh;
+  SMP::make_straight_tube(mesh, 1.0, 4.0, 6, 3);
+  auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+  const std::string good = scratch("good_ascii.vtk"), cut = scratch("cut_field.vtk");
+  legacy->SetInputData(polydata_of(mesh));
+  legacy->SetFileName(good.c_str());
+  ASSERT_EQ(legacy->Write(), 1);
+  const std::string text = file_text(good);
+  const std::size_t field = text.find("FIELD FieldData");
+  ASSERT_NE(field, std::string::npos);
+  write_text(cut, text.substr(0, text.find('\n', text.find('\n', field) + 1) + 10));
+  expect_refused(cut, SMP::ERROR_EMPTY_MESH, "cut_field.vtk");
+  std::vector<SMP::IO::Vertex_attribute> attributes;
+  EXPECT_TRUE(SMP::IO::read_VTK_tubular_mesh(good, mesh, attributes).check.is_valid());
+  EXPECT_EQ(mesh.number_of_vertices(), 24u); // 6 around, 4 rings
+}
+
 #endif // CGAL_CYLINDRICAL_HAVE_VTK
+
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Isolated_call.h>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// The child process the VTK readers run in: what it returns comes back whole; a crash,
+// an exception or a kill comes back as a failure, and the caller goes on.
+TEST(IsolatedCall, CrashesAndExceptionsOfTheChildAreFailures)
+{
+  namespace CYL = CGAL::Surface_mesh_parameterization::internal::Cylindrical;
+  const CYL::Isolated_result big = CYL::run_isolated([] { return std::string(3 << 20, 'x') + "end"; });
+  EXPECT_TRUE(big.completed);
+  EXPECT_EQ(big.bytes.size(), (3u << 20) + 3);
+  EXPECT_EQ(big.bytes.substr(big.bytes.size() - 3), "end");
+  const CYL::Isolated_result crash = CYL::run_isolated([]() -> std::string {
+    std::signal(SIGSEGV, SIG_DFL); // the default action, also under a sanitizer's handler
+    std::raise(SIGSEGV);
+    return "not reached";
+  });
+  EXPECT_FALSE(crash.completed);
+  EXPECT_TRUE(crash.bytes.empty());
+  EXPECT_NE(crash.failure.find("signal " + std::to_string(SIGSEGV)), std::string::npos) << crash.failure;
+  const CYL::Isolated_result thrown = CYL::run_isolated([]() -> std::string { throw std::runtime_error("no"); });
+  EXPECT_FALSE(thrown.completed);
+  EXPECT_EQ(thrown.failure, "failed with an exception");
+
+  CYL::Byte_writer out;
+  out.put(std::vector<double>{1.5, -2.0});
+  out.put(std::string("name"));
+  const std::string cut = out.bytes.substr(0, out.bytes.size() - 1);
+  std::vector<double> values;
+  std::string name;
+  CYL::Byte_reader whole(out.bytes), truncated(cut);
+  EXPECT_TRUE(whole.get(values) && whole.get(name));
+  EXPECT_EQ(values, (std::vector<double>{1.5, -2.0}));
+  EXPECT_EQ(name, "name");
+  EXPECT_TRUE(truncated.get(values));
+  EXPECT_FALSE(truncated.get(name));
+}

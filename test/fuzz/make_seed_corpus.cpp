@@ -134,8 +134,6 @@ int main(int argc, char** argv)
   SMP::make_tube(SMP::Tube_shape::Straight, 6, 3, small);
   write_vtp(polydata_of(small), folder + "/valid_straight_6x3_appended_zlib.vtp");
   write_broken_vtk_files(small, folder);
-  // legacy .vtk seeds stay out: mutated, they crash VTK's legacy reader (open_findings/)
-  std::remove((folder + "/broken_unstructured.vtk").c_str());
 #endif
   return 0;
 }

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Isolated_call.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -67,8 +68,11 @@ public:
   vtkTypeMacro(VTK_message_collector, vtkOutputWindow);
   void DisplayText(const char*) override {}
   void DisplayErrorText(const char* text) override { add(text); }
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
+  // The legacy reader reports a file cut short only as a warning ("Error reading ascii
+  // data. Possible mismatch of datasize with declaration.") and fills the rest with
+  // zeros: a warning that says "rror" fails the read too.
+  void DisplayWarningText(const char* text) override { add_if_error(text); }
+  void DisplayGenericWarningText(const char* text) override { add_if_error(text); }
   void DisplayDebugText(const char*) override {}
   std::string first_error;
   void add(const char* text)
@@ -77,8 +81,11 @@ public:
     {
       // VTK's texts read "ERROR: In file, line N\nclass (0x...): message": keep the message
       std::string t(text);
-      const std::size_t colon = t.find("): ");
-      first_error = colon == std::string::npos ? t : t.substr(colon + 3);
+      // generic warnings read "Generic Warning: In file, line N\nmessage"
+      const std::size_t colon = t.find("): "), line_end = t.find('\n');
+      first_error = colon != std::string::npos     ? t.substr(colon + 3)
+                    : line_end != std::string::npos ? t.substr(line_end + 1)
+                                                    : t;
       while(!first_error.empty() && (first_error.back() == '\n' || first_error.back() == ' '))
         first_error.pop_back();
     }
@@ -86,6 +93,11 @@ public:
 
 private:
   VTK_message_collector() = default;
+  void add_if_error(const char* text)
+  {
+    if(text != nullptr && std::string(text).find("rror") != std::string::npos)
+      add(text);
+  }
 };
 
 /// An observer that turns an object's `ErrorEvent` into a message of the collector.
@@ -112,10 +124,13 @@ public:
 class VTK_message_capture
 {
 public:
-  VTK_message_capture()
-    : m_lock(mutex()), m_previous(vtkOutputWindow::GetInstance()),
+  /// `take_lock` false: the caller holds `mutex()` already (around a `run_isolated`)
+  explicit VTK_message_capture(bool take_lock = true)
+    : m_lock(mutex(), std::defer_lock), m_previous(vtkOutputWindow::GetInstance()),
       m_verbosity(vtkLogger::GetCurrentVerbosityCutoff()), collector(vtkSmartPointer<VTK_message_collector>::New())
   {
+    if(take_lock)
+      m_lock.lock();
     vtkOutputWindow::SetInstance(collector);
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   }
@@ -135,13 +150,14 @@ public:
     object->AddObserver(vtkCommand::ErrorEvent, observer);
   }
 
-private:
   static std::mutex& mutex()
   {
     static std::mutex m;
     return m;
   }
-  std::lock_guard<std::mutex> m_lock;
+
+private:
+  std::unique_lock<std::mutex> m_lock;
   vtkSmartPointer<vtkOutputWindow> m_previous;
   vtkLogger::Verbosity m_verbosity;
 
@@ -220,6 +236,176 @@ inline std::string check_vtp_appended_blocks(const std::string& path)
   return "";
 }
 
+/// What a VTK file holds, in plain arrays: read by VTK in a child process and sent back.
+struct VTK_soup
+{
+  std::vector<double> xyz;              ///< 3 per point
+  std::vector<std::uint64_t> triangles; ///< 3 per triangle
+  std::vector<IO::Vertex_attribute> attributes;
+  int code = OK;                        ///< `OK`, or the failure's error code, defect and message
+  int defect = 0;
+  std::string message;
+
+  VTK_soup& fail(Error_code c, Tube_defect d, const std::string& why)
+  {
+    code = c;
+    defect = static_cast<int>(d);
+    message = why;
+    xyz.clear();
+    triangles.clear();
+    attributes.clear();
+    return *this;
+  }
+
+  std::string bytes() const
+  {
+    Byte_writer out;
+    out.put(code);
+    out.put(defect);
+    out.put(message);
+    out.put(xyz);
+    out.put(triangles);
+    out.put(static_cast<std::uint64_t>(attributes.size()));
+    for(const IO::Vertex_attribute& a : attributes)
+    {
+      out.put(a.name);
+      out.put(static_cast<std::uint64_t>(a.components));
+      out.put(a.values);
+    }
+    return out.bytes;
+  }
+
+  bool read(const std::string& bytes)
+  {
+    Byte_reader in(bytes);
+    std::uint64_t count = 0;
+    if(!in.get(code) || !in.get(defect) || !in.get(message) || !in.get(xyz) || !in.get(triangles) || !in.get(count) ||
+       count > bytes.size())
+      return false;
+    attributes.resize(static_cast<std::size_t>(count));
+    for(IO::Vertex_attribute& a : attributes)
+    {
+      std::uint64_t components = 0;
+      if(!in.get(a.name) || !in.get(components) || !in.get(a.values))
+        return false;
+      a.components = static_cast<std::size_t>(components);
+    }
+    return true;
+  }
+};
+
+/// The points, triangles and numeric point-data arrays of the `.vtp` or `.vtk` file
+/// `path`, through VTK's readers; the caller holds `VTK_message_capture::mutex()`.
+inline VTK_soup read_VTK_soup_in_this_process(const std::string& path, const std::string& ext)
+{
+  VTK_soup soup;
+  try
+  {
+    vtkSmartPointer<vtkPolyData> data;
+    {
+      VTK_message_capture capture(false);
+      vtkSmartPointer<vtkAlgorithm> reader;
+      if(ext == "vtp")
+      {
+        auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        capture.observe(xml);
+        xml->SetFileName(path.c_str());
+        xml->Update();
+        data = xml->GetOutput();
+        reader = xml;
+      }
+      else
+      {
+        auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+        capture.observe(legacy);
+        legacy->SetFileName(path.c_str());
+        if(!legacy->IsFilePolyData())
+          capture.collector->add("): the file is not legacy VTK PolyData (another dataset type, or not a VTK file)");
+        else
+        {
+          legacy->Update();
+          data = legacy->GetOutput();
+        }
+        reader = legacy;
+      }
+      if(!capture.collector->first_error.empty() || reader->GetErrorCode() != 0 || data == nullptr)
+        return soup.fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                    "cannot read '" + path + "': " +
+                      (capture.collector->first_error.empty() ? std::string("VTK's reader failed")
+                                                              : capture.collector->first_error));
+    }
+    const vtkIdType n = data->GetNumberOfPoints();
+    if(n == 0)
+      return soup.fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "'" + path + "' has no points");
+    vtkCellArray* polys = data->GetPolys();
+    const vtkIdType n_polys = polys ? polys->GetNumberOfCells() : 0;
+    const vtkIdType n_strips = data->GetStrips() ? data->GetStrips()->GetNumberOfCells() : 0;
+    if(n_polys == 0 || n_strips > 0)
+      return soup.fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                  "'" + path + "' has " + std::to_string(n_polys) + " polygons, " + std::to_string(n_strips) +
+                    " triangle strips, " +
+                    std::to_string(data->GetLines() ? data->GetLines()->GetNumberOfCells() : 0) +
+                    " lines: the surface must be given as polygons (triangles), without strips");
+
+    soup.xyz.reserve(3 * static_cast<std::size_t>(n));
+    for(vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      data->GetPoint(i, p);
+      if(!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+        return soup.fail(ERROR_DEGENERATE_INPUT, Tube_defect::Non_finite_point,
+                    "'" + path + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
+      soup.xyz.insert(soup.xyz.end(), p, p + 3);
+    }
+    soup.triangles.reserve(3 * static_cast<std::size_t>(n_polys));
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    for(vtkIdType c = 0; c < n_polys; ++c)
+    {
+      polys->GetCellAtId(c, ids);
+      if(ids->GetNumberOfIds() != 3)
+        return soup.fail(ERROR_NON_TRIANGULAR_MESH, Tube_defect::Not_triangle_mesh,
+                    "'" + path + "': polygon " + std::to_string(c) + " has " + std::to_string(ids->GetNumberOfIds()) +
+                      " vertices; only triangles are read (triangulate the surface first, e.g. with ParaView's "
+                      "Triangulate filter or vtkTriangleFilter)");
+      for(int k = 0; k < 3; ++k)
+      {
+        const vtkIdType id = ids->GetId(k);
+        if(id < 0 || id >= n)
+          return soup.fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                      "'" + path + "': polygon " + std::to_string(c) + " refers to point " + std::to_string(id) +
+                        " of " + std::to_string(n));
+        soup.triangles.push_back(static_cast<std::uint64_t>(id));
+      }
+    }
+
+    vtkPointData* point_data = data->GetPointData();
+    for(int a = 0; point_data != nullptr && a < point_data->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = point_data->GetArray(a);
+      if(array == nullptr) // strings and other non-numeric arrays
+        continue;
+      IO::Vertex_attribute attribute;
+      attribute.name = array->GetName() ? array->GetName() : "array_" + std::to_string(a);
+      attribute.components = static_cast<std::size_t>(array->GetNumberOfComponents());
+      if(array->GetNumberOfTuples() != n || attribute.components == 0)
+        return soup.fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                    "'" + path + "': point-data array '" + attribute.name + "' has " +
+                      std::to_string(array->GetNumberOfTuples()) + " values, the mesh " + std::to_string(n) +
+                      " points");
+      attribute.values.resize(attribute.components * static_cast<std::size_t>(n));
+      for(vtkIdType i = 0; i < n; ++i)
+        for(std::size_t c = 0; c < attribute.components; ++c)
+          attribute.values[attribute.components * i + c] = array->GetComponent(i, static_cast<int>(c));
+      soup.attributes.push_back(std::move(attribute));
+    }
+  }
+  catch(const std::bad_alloc&)
+  {
+    return soup.fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "out of memory while reading '" + path + "'");
+  }
+  return soup;
+}
+
 } // namespace Cylindrical
 } // namespace internal
 namespace IO {
@@ -273,109 +459,33 @@ Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh
     if(!problem.empty())
       return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "cannot read '" + path + "': " + problem);
   }
+  cyl::VTK_soup soup;
+  {
+    // VTK's readers trust the file (a malformed legacy file can crash them): they run in
+    // a child process, and VTK's global message routing is held for the duration.
+    std::lock_guard<std::mutex> vtk_lock(cyl::VTK_message_capture::mutex());
+    const cyl::Isolated_result isolated =
+      cyl::run_isolated([&path, &ext]() { return cyl::read_VTK_soup_in_this_process(path, ext).bytes(); });
+    if(!isolated.completed)
+      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
+                  "cannot read '" + path + "': VTK's reader " + isolated.failure + " on it (a malformed file?)");
+    if(!soup.read(isolated.bytes))
+      return fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "the result of reading '" + path + "' was lost");
+  }
+  if(soup.code != OK)
+    return fail(static_cast<Error_code>(soup.code), static_cast<Tube_defect>(soup.defect), soup.message);
+  attributes = std::move(soup.attributes);
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   try
   {
-    vtkSmartPointer<vtkPolyData> data;
-    {
-      Surface_mesh_parameterization::internal::Cylindrical::VTK_message_capture capture;
-      vtkSmartPointer<vtkAlgorithm> reader;
-      if(ext == "vtp")
-      {
-        auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-        capture.observe(xml);
-        xml->SetFileName(path.c_str());
-        xml->Update();
-        data = xml->GetOutput();
-        reader = xml;
-      }
-      else
-      {
-        auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-        capture.observe(legacy);
-        legacy->SetFileName(path.c_str());
-        if(!legacy->IsFilePolyData())
-          capture.collector->add("): the file is not legacy VTK PolyData (another dataset type, or not a VTK file)");
-        else
-        {
-          legacy->Update();
-          data = legacy->GetOutput();
-        }
-        reader = legacy;
-      }
-      if(!capture.collector->first_error.empty() || reader->GetErrorCode() != 0 || data == nullptr)
-        return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
-                    "cannot read '" + path + "': " +
-                      (capture.collector->first_error.empty() ? std::string("VTK's reader failed")
-                                                              : capture.collector->first_error));
-    }
-    const vtkIdType n = data->GetNumberOfPoints();
-    if(n == 0)
-      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "'" + path + "' has no points");
-    vtkCellArray* polys = data->GetPolys();
-    const vtkIdType n_polys = polys ? polys->GetNumberOfCells() : 0;
-    const vtkIdType n_strips = data->GetStrips() ? data->GetStrips()->GetNumberOfCells() : 0;
-    if(n_polys == 0 || n_strips > 0)
-      return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
-                  "'" + path + "' has " + std::to_string(n_polys) + " polygons, " + std::to_string(n_strips) +
-                    " triangle strips, " +
-                    std::to_string(data->GetLines() ? data->GetLines()->GetNumberOfCells() : 0) +
-                    " lines: the surface must be given as polygons (triangles), without strips");
-
-    points.reserve(static_cast<std::size_t>(n));
-    for(vtkIdType i = 0; i < n; ++i)
-    {
-      double p[3];
-      data->GetPoint(i, p);
-      if(!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-        return fail(ERROR_DEGENERATE_INPUT, Tube_defect::Non_finite_point,
-                    "'" + path + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
-      points.push_back(Point(p[0], p[1], p[2]));
-    }
-    polygons.reserve(static_cast<std::size_t>(n_polys));
-    auto ids = vtkSmartPointer<vtkIdList>::New();
-    for(vtkIdType c = 0; c < n_polys; ++c)
-    {
-      polys->GetCellAtId(c, ids);
-      if(ids->GetNumberOfIds() != 3)
-        return fail(ERROR_NON_TRIANGULAR_MESH, Tube_defect::Not_triangle_mesh,
-                    "'" + path + "': polygon " + std::to_string(c) + " has " + std::to_string(ids->GetNumberOfIds()) +
-                      " vertices; only triangles are read (triangulate the surface first, e.g. with ParaView's "
-                      "Triangulate filter or vtkTriangleFilter)");
-      std::vector<std::size_t> triangle(3);
-      for(int k = 0; k < 3; ++k)
-      {
-        const vtkIdType id = ids->GetId(k);
-        if(id < 0 || id >= n)
-          return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
-                      "'" + path + "': polygon " + std::to_string(c) + " refers to point " + std::to_string(id) +
-                        " of " + std::to_string(n));
-        triangle[k] = static_cast<std::size_t>(id);
-      }
-      polygons.push_back(triangle);
-    }
-
-    vtkPointData* point_data = data->GetPointData();
-    for(int a = 0; point_data != nullptr && a < point_data->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = point_data->GetArray(a);
-      if(array == nullptr) // strings and other non-numeric arrays
-        continue;
-      Vertex_attribute attribute;
-      attribute.name = array->GetName() ? array->GetName() : "array_" + std::to_string(a);
-      attribute.components = static_cast<std::size_t>(array->GetNumberOfComponents());
-      if(array->GetNumberOfTuples() != n || attribute.components == 0)
-        return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
-                    "'" + path + "': point-data array '" + attribute.name + "' has " +
-                      std::to_string(array->GetNumberOfTuples()) + " values, the mesh " + std::to_string(n) +
-                      " points");
-      attribute.values.resize(attribute.components * static_cast<std::size_t>(n));
-      for(vtkIdType i = 0; i < n; ++i)
-        for(std::size_t c = 0; c < attribute.components; ++c)
-          attribute.values[attribute.components * i + c] = array->GetComponent(i, static_cast<int>(c));
-      attributes.push_back(std::move(attribute));
-    }
+    points.reserve(soup.xyz.size() / 3);
+    for(std::size_t i = 0; i + 2 < soup.xyz.size(); i += 3)
+      points.push_back(Point(soup.xyz[i], soup.xyz[i + 1], soup.xyz[i + 2]));
+    polygons.reserve(soup.triangles.size() / 3);
+    for(std::size_t i = 0; i + 2 < soup.triangles.size(); i += 3)
+      polygons.push_back({static_cast<std::size_t>(soup.triangles[i]), static_cast<std::size_t>(soup.triangles[i + 1]),
+                          static_cast<std::size_t>(soup.triangles[i + 2])});
   }
   catch(const std::bad_alloc&)
   {
