@@ -19,11 +19,7 @@ option(CYLINDRICAL_BUILD_EXAMPLES "Build the manual's examples" ON)
 option(CYLINDRICAL_BUILD_TOOLS "Build the command-line tool and the tube generator" ON)
 option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
-# Off by default for now: linked into the tool, VTK's libraries double its start-up
-# (--help 100 ms -> 255 ms, loaded twice by the huge-pages re-exec) and VTK's legacy
-# reader crashes on a malformed FIELD block (test/fuzz/open_findings/). Both are to be
-# fixed (VTK in a separately loaded part, legacy files checked first) before it is on.
-option(CYLINDRICAL_USE_VTK "Read and write VTK files (.vtp, .vtk) when VTK is found" OFF)
+option(CYLINDRICAL_USE_VTK "Read and write VTK files (.vtp, .vtk) when VTK is found" ON)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -103,7 +99,8 @@ if(CYLINDRICAL_USE_VTK)
   endif()
 endif()
 if(NOT CYLINDRICAL_HAVE_VTK)
-  message(STATUS "VTK files (.vtp, .vtk): off (CYLINDRICAL_USE_VTK is OFF, or VTK not found; Debian: libvtk9-dev)")
+  message(STATUS "VTK files (.vtp, .vtk): off (CYLINDRICAL_USE_VTK is OFF, or VTK not found; Debian: libvtk9-dev, "
+                 "which cmake/install_dependencies.sh installs)")
 endif()
 
 # Everything the project's own programs link: the library as a user gets it.

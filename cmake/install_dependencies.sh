@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
           libboost-program-options-dev nlohmann-json3-dev
           libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
-          libopenimageio-dev pkg-config
+          libopenimageio-dev libvtk9-dev pkg-config
           doxygen graphviz clang libclang-rt-14-dev libcgal-demo)
 missing=()
 for p in "${packages[@]}"; do

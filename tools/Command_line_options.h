@@ -157,7 +157,7 @@ inline std::string usage()
         "Maps a tube (a triangle mesh shaped like a sphere with two holes) onto the cylinder.\n"
         "INPUT: OFF, OBJ, PLY (extra vertex properties are arrays), STL, or VTK PolyData .vtp / .vtk\n"
         "with its point-data arrays"
-#ifdef CGAL_CYLINDRICAL_HAVE_VTK
+#if defined(CGAL_CYLINDRICAL_HAVE_VTK) || defined(CYLINDRICAL_TOOL_VTK_MODULE)
         ".\n"
 #else
         " (not in this build: it has no VTK).\n"

@@ -7,6 +7,7 @@
 #include "Solver_threads.h"
 #include "Stats_json.h"
 #include "Transparent_huge_pages.h"
+#include "VTK_formats.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,9 +22,6 @@
 #include <CGAL/Surface_mesh_parameterization/IO/Cylindrical_PLY.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
-#ifdef CGAL_CYLINDRICAL_HAVE_VTK
-#include <CGAL/Surface_mesh_parameterization/IO/VTK_tubular_mesh.h>
-#endif
 
 #include <chrono>
 #include <cmath>
@@ -119,8 +117,6 @@ std::string lower_extension(const std::string& path)
   return SMP::internal::Cylindrical::lower_case_extension(path);
 }
 
-constexpr const char* no_vtk = "this build of the tool has no VTK (install libvtk9-dev and rebuild)";
-
 /// Reads a tube and its per-vertex arrays, by the extension.
 SMP::IO::Tubular_mesh_reading read_input(const std::string& path, Mesh& mesh,
                                          std::vector<SMP::IO::Vertex_attribute>& attributes)
@@ -128,14 +124,13 @@ SMP::IO::Tubular_mesh_reading read_input(const std::string& path, Mesh& mesh,
   const std::string ext = lower_extension(path);
   if(ext == "vtp" || ext == "vtk")
   {
-#ifdef CGAL_CYLINDRICAL_HAVE_VTK
-    return SMP::IO::read_VTK_tubular_mesh(path, mesh, attributes);
-#else
+    std::string no_vtk;
+    if(const vtk_formats::Functions* vtk = vtk_formats::load(no_vtk))
+      return vtk->read(path, mesh, attributes);
     SMP::IO::Tubular_mesh_reading r;
     r.check = SMP::internal::Cylindrical::make_defect(SMP::ERROR_EMPTY_MESH, SMP::Tube_defect::Empty_mesh,
                                                       "cannot read '" + path + "': ." + ext + " files need VTK, and " + no_vtk);
     return r;
-#endif
   }
   return SMP::IO::read_tubular_mesh_with_attributes(path, mesh, attributes);
 }
@@ -155,10 +150,10 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
     return 1;
   };
   const std::string output_ext = lower_extension(options.output);
-#ifndef CGAL_CYLINDRICAL_HAVE_VTK
-  if(output_ext == "vtp")
+  std::string no_vtk;
+  const vtk_formats::Functions* vtk = output_ext == "vtp" ? vtk_formats::load(no_vtk) : nullptr;
+  if(output_ext == "vtp" && vtk == nullptr)
     return failed("cannot write '" + options.output + "': .vtp files need VTK, and " + no_vtk);
-#endif
 
   auto start = std::chrono::steady_clock::now();
   Run_summary summary;
@@ -253,10 +248,8 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
   bool written = false;
   if(output_ext == "ply")
     written = SMP::IO::write_cylindrical_PLY(obj.stream(), mesh, uvmap, turns, report.height, attributes);
-#ifdef CGAL_CYLINDRICAL_HAVE_VTK
   else if(output_ext == "vtp")
-    written = SMP::IO::write_cylindrical_VTP(obj.stream(), mesh, uvmap, turns, report.height, attributes, write_error);
-#endif
+    written = vtk->write(obj.stream(), mesh, uvmap, turns, report.height, attributes, write_error);
   else
     written = SMP::IO::write_cylindrical_OBJ(obj.stream(), mesh, uvmap, turns);
   if(!written)
