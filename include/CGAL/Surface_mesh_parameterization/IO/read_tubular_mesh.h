@@ -6,11 +6,10 @@
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_IO_READ_TUBULAR_MESH_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_IO_READ_TUBULAR_MESH_H
 
-#include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_mesh_from_polygon_soup.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Untrusted_file.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <cctype>
 #include <fstream>
@@ -160,26 +159,11 @@ Tubular_mesh_reading read_tubular_mesh(const std::string& path, TriangleMesh& tm
     return result;
   }
   result.read = true;
-  try
-  {
-    result.check = check_tubular_polygon_soup(points, polygons);
-    if(!result.check.is_valid())
-      return result;
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
-    result.check = check_tubular_mesh(tm);
-    if(repair && result.check.is_repairable())
-    {
-      result.repaired_edges = repair_tubular_mesh(tm);
-      result.check = check_tubular_mesh(tm);
-    }
-  }
-  catch(const std::bad_alloc&)
-  {
-    result.check = reading_failure(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh,
-                                   "out of memory while checking '" + path + "'");
-  }
-  if(!result.check.is_valid())
-    clear(tm);
+  const Tubular_mesh_from_soup built = tubular_mesh_from_polygon_soup(points, polygons, tm, repair);
+  result.check = built.check;
+  result.repaired_edges = built.repaired_edges;
+  if(result.check.code == ERROR_OUT_OF_MEMORY) // the file's name tells the user more
+    result.check.message = "out of memory while checking '" + path + "'";
   return result;
 }
 
