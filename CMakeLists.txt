@@ -18,6 +18,7 @@ option(CYLINDRICAL_BUILD_TESTS "Build the test suite" ON)
 option(CYLINDRICAL_BUILD_EXAMPLES "Build the manual's examples" ON)
 option(CYLINDRICAL_BUILD_TOOLS "Build the command-line tool and the tube generator" ON)
 option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
+option(CYLINDRICAL_BUILD_PYTHON "Build the Python module (when pybind11 and NumPy are found)" ON)
 option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
 # Off by default for now: linked into the tool, VTK's libraries double its start-up
 # (--help 100 ms -> 255 ms, loaded twice by the huge-pages re-exec) and VTK's legacy
@@ -129,6 +130,12 @@ if(CYLINDRICAL_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 add_subdirectory(doc)
+# after tools/: the Python tests run the tool
+if(CYLINDRICAL_BUILD_PYTHON)
+  add_subdirectory(python)
+else()
+  message(STATUS "Python module: off (CYLINDRICAL_BUILD_PYTHON is OFF)")
+endif()
 
 # Install: the headers and a CMake package, so a program outside the tree writes
 #   find_package(CGAL_Cylindrical_parameterization REQUIRED)

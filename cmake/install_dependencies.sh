@@ -6,7 +6,8 @@ packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
           libboost-program-options-dev nlohmann-json3-dev
           libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
           libopenimageio-dev pkg-config
-          doxygen graphviz clang libclang-rt-14-dev libcgal-demo)
+          doxygen graphviz clang libclang-rt-14-dev libcgal-demo
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
