@@ -1,5 +1,6 @@
 # Progress and cancellation, maps from several threads, and geometry images.
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -88,3 +89,20 @@ def test_geometry_image_refuses_bad_attributes_and_edited_maps():
     r.uv[3, 1] = -5.0
     with pytest.raises(ValueError, match="^the map is not valid: "):
         cp.geometry_image(vertices, faces, r, 8, 8)
+
+
+def test_the_gil_is_released_while_a_map_is_computed(tmp_path_factory):
+    # Not timed against a bound of the machine: while another thread maps, this thread
+    # keeps running Python; with the GIL held it would stall for the whole map.
+    from conftest import generate
+    vertices, faces = read_off(generate(tmp_path_factory, "knot", 30000))
+    done = []
+    worker = threading.Thread(target=lambda: done.append(cp.parameterize(vertices, faces, threads=1)))
+    start = time.perf_counter()
+    ticks = [start]
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    seconds = time.perf_counter() - start
+    assert done and seconds > 0.1
+    assert np.max(np.diff(ticks)) < 0.5 * seconds  # the longest stall: a scheduling slice, not the map
