@@ -7,6 +7,7 @@
 // whose turns do not sum to 0, and a winding of 0 always shows first as a folded face.
 #include "independent_map_oracle.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
@@ -208,6 +209,52 @@ Map_arrays zero_area_face()
   return Map_arrays();
 }
 
+/// Whether face `(a -> b -> c)` of the star of `p` is positive when decided as the
+/// checker once did: lifted in doubles, unrolled to (2 pi u, v), then an exact predicate
+/// on those rounded points.
+bool positive_once_rounded(const Mesh& mesh, const Map_arrays& a, Halfedge in)
+{
+  using Rounded = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::array<Rounded::Point_2, 3> q;
+  double lifted_u = 0;
+  Halfedge h = in;
+  for(int i = 0; i < 3; ++i, h = next(h, mesh))
+  {
+    const int s = idx(source(h, mesh));
+    lifted_u = (i == 0) ? a.u[s] : lifted_u + ((a.u[s] - a.u[idx(source(prev(h, mesh), mesh))]) + a.turns[idx(prev(h, mesh))]);
+    q[i] = Rounded::Point_2(6.283185307179586 * lifted_u, a.v[s]);
+  }
+  return CGAL::orientation(q[0], q[1], q[2]) == CGAL::POSITIVE;
+}
+
+/// An interior vertex moved onto the line of the far edge of one of its faces, then
+/// nudged by ulps until that face is degenerate or negative in the user's (u + k, v)
+/// while the rounded (2 pi u, v) still says positive: a map only an exact decision on the
+/// user's coordinates refuses.
+Map_arrays face_positive_only_once_rounded()
+{
+  Tube_and_map& t = base();
+  for(Vertex p : interior_vertices(t.mesh, t.map))
+    for(Halfedge in : CGAL::halfedges_around_target(p, t.mesh))
+    {
+      const Halfedge pa = next(in, t.mesh), ab = next(pa, t.mesh);
+      const std::array<double, 2> to_a = lifted(t.mesh, t.map, pa), e = lifted(t.mesh, t.map, ab);
+      Map_arrays m = t.map;
+      move_vertex(t.mesh, m, p, {to_a[0] + 0.5 * e[0], to_a[1] + 0.5 * e[1]});
+      const double u0 = m.u[idx(p)];
+      for(int k = -64; k <= 64; ++k)
+      {
+        double u = u0;
+        for(int j = 0; j < std::abs(k); ++j)
+          u = std::nextafter(u, k > 0 ? 1.0 : 0.0);
+        m.u[idx(p)] = u;
+        if(star_non_positive(t.mesh, m, p) == 1 && positive_once_rounded(t.mesh, m, pa))
+          return m;
+      }
+    }
+  return Map_arrays();
+}
+
 /// The map with u replaced by `f(lifted u)`: each halfedge's turns recomputed from its
 /// lifted length mapped by the linear `f`, u wrapped into [0, 1).
 Map_arrays remap_u(double (*f)(double))
@@ -343,6 +390,8 @@ const std::vector<Invalid_case>& cases()
      },
      "of the second boundary has v = 2.9999999999999996, not h = 3", "boundary mapped to v = h is off its row", 0},
     {"a zero-area face", zero_area_face, "is not positively oriented", "1 lifted faces are not", 1},
+    {"a face not positive in (u + k, v) that rounding to (2 pi u, v) makes positive",
+     face_positive_only_once_rounded, "is not positively oriented", "1 lifted faces are not", 1},
   };
   return table;
 }

@@ -12,9 +12,8 @@
 #include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_mesh_check.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_mesh_from_polygon_soup.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Isolated_call.h>
-
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -492,35 +491,17 @@ Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh
     return fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "out of memory while reading '" + path + "'");
   }
   result.read = true;
-
-  try
+  const Tubular_mesh_from_soup built = tubular_mesh_from_polygon_soup(points, polygons, tm, repair);
+  result.check = built.check;
+  result.repaired_edges = built.repaired_edges;
+  if(!result.check.is_valid())
   {
-    auto verdict = [&]() {
-      clear(tm);
-      attributes.clear();
-      return result;
-    };
-    result.check = check_tubular_polygon_soup(points, polygons);
-    if(!result.check.is_valid())
-      return verdict();
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
-    if(num_vertices(tm) != points.size())
-      return fail(ERROR_NOT_A_TUBE, Tube_defect::Isolated_vertex,
-                  "'" + path + "': " + std::to_string(points.size() - num_vertices(tm)) + " points belong to no polygon");
-    result.check = check_tubular_mesh(tm);
-    if(repair && result.check.is_repairable())
-    {
-      result.repaired_edges = repair_tubular_mesh(tm);
-      result.check = check_tubular_mesh(tm);
-    }
-    if(!result.check.is_valid())
-      return verdict();
-    Surface_mesh_parameterization::internal::Cylindrical::extend_attributes_to_split_vertices(tm, points.size(), attributes);
+    if(result.check.code == ERROR_OUT_OF_MEMORY) // the file's name tells the user more
+      result.check.message = "out of memory while checking '" + path + "'";
+    attributes.clear();
+    return result;
   }
-  catch(const std::bad_alloc&)
-  {
-    return fail(ERROR_OUT_OF_MEMORY, Tube_defect::Empty_mesh, "out of memory while checking '" + path + "'");
-  }
+  cyl::extend_attributes_to_split_vertices(tm, points.size(), attributes);
   return result;
 }
 
