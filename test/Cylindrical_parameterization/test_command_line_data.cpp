@@ -273,6 +273,34 @@ TEST(CommandLineData, VtpArrayImagesEqualThePositionChannels)
   EXPECT_LT(worst, 1e-6);
 }
 
+// The tool links no VTK: it loads the module next to it for VTK files only. A copy of the
+// tool without the module maps other formats and says clearly what VTK files need.
+TEST(CommandLineData, WithoutItsVTKModuleTheToolSaysWhatVtpNeeds)
+{
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Bent, 800, mesh);
+  write_vtp(polydata_of(mesh), "cli_data_no_module.vtp");
+  std::filesystem::create_directories("cli_data_no_module");
+  const std::string lone_tool = "cli_data_no_module/cylindrical_parameterization";
+  std::filesystem::copy_file(CYLINDRICAL_TOOL_PATH, lone_tool, std::filesystem::copy_options::overwrite_existing);
+  const auto run_lone_tool = [&](const std::string& arguments) {
+    const int status = std::system((lone_tool + " " + arguments + " 2> " + stderr_path()).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  std::remove("cli_data_no_module_cyl.obj");
+  EXPECT_EQ(run_lone_tool("cli_data_no_module.vtp -o cli_data_no_module_cyl.obj"), 1);
+  EXPECT_NE(text_of(stderr_path()).find(".vtp files need VTK, and this build of the tool has no VTK"), std::string::npos)
+    << text_of(stderr_path());
+  EXPECT_FALSE(std::filesystem::exists("cli_data_no_module_cyl.obj"));
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh("cli_data_no_module.off", mesh, CGAL::parameters::stream_precision(17)));
+  EXPECT_EQ(run_lone_tool("cli_data_no_module.off --method harmonic -o cli_data_no_module_cyl.vtp"), 1);
+  EXPECT_NE(text_of(stderr_path()).find("cannot write 'cli_data_no_module_cyl.vtp': .vtp files need VTK"),
+            std::string::npos)
+    << text_of(stderr_path());
+  EXPECT_EQ(run_lone_tool("cli_data_no_module.off --method harmonic -o cli_data_no_module_cyl.obj"), 0)
+    << text_of(stderr_path());
+}
+
 TEST(CommandLineData, VtpAndPlyOutputsAreReadBackByVTKWithTheArrays)
 {
   Mesh mesh;
