@@ -72,6 +72,25 @@ def isolated_vertex():
     return np.vstack([v, [9, 9, 9]]), f
 
 
+def torus_with_two_holes():
+    """A torus (genus 1) with two faces removed: two boundaries, Euler characteristic -2."""
+    n, m = 16, 8
+    i, j = np.meshgrid(np.arange(n), np.arange(m))
+    a, b = 2 * np.pi * i / n, 2 * np.pi * j / m
+    v = np.stack([(3 + np.cos(b)) * np.cos(a), (3 + np.cos(b)) * np.sin(a), np.sin(b)], axis=-1).reshape(-1, 3)
+    k = lambda x, y: (x % n) + n * (y % m)
+    f = []
+    for y in range(m):
+        for x in range(n):
+            f += [[k(x, y), k(x + 1, y), k(x, y + 1)], [k(x + 1, y), k(x + 1, y + 1), k(x, y + 1)]]
+    return v, np.delete(np.array(f), [0, 2 * (n // 2 + n * (m // 2))], axis=0)
+
+
+# Not in the table, because arrays of triangles cannot hold them: Not_triangle_mesh (the
+# faces array is (m, 3)) and Boundary_too_short (a boundary of two vertices needs two
+# edges between the same pair, which indexed triangles make one interior edge).
+
+
 def boundary_ear():
     """The straight tube with an ear on its start boundary: repairable."""
     v, f = straight_tube()
@@ -90,6 +109,7 @@ DEFECTS = [
     ("duplicate_face", duplicate_face, cp.DuplicateFaceError, "Duplicate_face"),
     ("repeated_vertex", repeated_vertex, cp.InvalidFaceError, "Invalid_face"),
     ("isolated_vertex", isolated_vertex, cp.IsolatedVertexError, "Isolated_vertex"),
+    ("genus_one", torus_with_two_holes, cp.NotGenusZeroError, "Not_genus_zero"),
 ]
 
 
