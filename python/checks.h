@@ -75,6 +75,15 @@ inline void read_result_map(const Mesh& mesh, const Soup& soup, const Python_map
   put_map_arrays(mesh, soup, uv, k, uvmap, turns);
 }
 
+/// The tube of the arrays with `result`'s map in its new maps `uvmap` and `turns`.
+inline void load_mapped_tube(const Soup& soup, const Python_map& result, Mesh& mesh, UV_map& uvmap, Turns_map& turns)
+{
+  build_tube(soup, mesh);
+  uvmap = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+  turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
+  read_result_map(mesh, soup, result, uvmap, turns);
+}
+
 struct Map_check
 {
   bool ok = true;
@@ -93,10 +102,9 @@ inline Map_check check_map(const py::object& vertices, const py::object& faces, 
 {
   const Soup soup = read_soup(vertices, faces);
   Mesh mesh;
-  build_tube(soup, mesh);
-  UV_map uvmap = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
-  Turns_map turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
-  read_result_map(mesh, soup, result, uvmap, turns);
+  UV_map uvmap;
+  Turns_map turns;
+  load_mapped_tube(soup, result, mesh, uvmap, turns);
   SMP::Cylindrical_map_check r;
   {
     py::gil_scoped_release release;

@@ -7,8 +7,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
+#include "Tool_mesh.h" // tools/
+
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
 
 #include <array>
@@ -19,10 +19,10 @@ namespace cylindrical_python {
 
 namespace py = pybind11;
 namespace SMP = CGAL::Surface_mesh_parameterization;
-using Kernel = CGAL::Simple_cartesian<double>;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
-using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
+using tool_mesh::Kernel; // the tool's types: the module's maps are the tool's to the last bit
+using tool_mesh::Mesh;
+using tool_mesh::Turns_map;
+using tool_mesh::UV_map;
 
 /// The arrays as the package's soup functions take them (indices already range-checked).
 struct Soup

@@ -7,6 +7,7 @@
 #include "arrays.h"
 #include "mesh_maps.h"
 
+#include "Distortion_fields.h" // the tool's: the names of --stats-json
 #include "Solver_threads.h" // the tool's: threads of the solver's dense kernels
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_orientation.h>
@@ -196,7 +197,6 @@ inline const char* height_mode_name(SMP::Cylinder_height_mode mode)
 inline py::dict report_dict(const Map_outcome& out, const Map_options& options)
 {
   const SMP::Cylindrical_parameterization_report& r = out.report;
-  const SMP::Cylindrical_distortion& d = r.distortion;
   py::dict report;
   report["method"] = options.method;
   report["message"] = r.message;
@@ -207,14 +207,7 @@ inline py::dict report_dict(const Map_outcome& out, const Map_options& options)
   report["repaired_edges"] = out.repaired_edges;
   report["linear_solver"] = SMP::internal::Cylindrical::Sparse_cholesky::name();
   report["solver_threads"] = out.solver_threads;
-  report["flipped_faces"] = d.flipped_faces;
-  report["symmetric_stretch"] = d.symmetric_stretch;
-  report["l2_stretch"] = d.l2_stretch;
-  report["linf_stretch"] = d.linf_stretch;
-  report["inverse_l2_stretch"] = d.inverse_l2_stretch;
-  report["area_distortion"] = d.area_distortion;
-  report["area_distortion_95"] = d.area_distortion_95;
-  report["angle_distortion"] = d.angle_distortion;
+  for_each_distortion_field(r.distortion, [&report](const char* name, auto value) { report[name] = value; });
   py::dict seconds;
   for(const auto& phase : r.phase_seconds)
     seconds[py::str(phase.first)] = phase.second;

@@ -69,10 +69,9 @@ inline py::dict geometry_image(const py::object& vertices, const py::object& fac
     }
   }
   Mesh mesh;
-  build_tube(soup, mesh);
-  UV_map uvmap = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
-  Turns_map turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
-  read_result_map(mesh, soup, result, uvmap, turns);
+  UV_map uvmap;
+  Turns_map turns;
+  load_mapped_tube(soup, result, mesh, uvmap, turns);
 
   SMP::Cylindrical_map_check check;
   SMP::Cylindrical_geometry_image image;

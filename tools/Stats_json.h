@@ -3,6 +3,8 @@
 #ifndef CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
 #define CYLINDRICAL_PARAMETERIZATION_STATS_JSON_H
 
+#include "Distortion_fields.h"
+
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_report.h>
 
@@ -45,7 +47,6 @@ inline std::string height_mode_description(CGAL::Surface_mesh_parameterization::
 
 inline nlohmann::ordered_json stats_json(const Run_summary& s)
 {
-  const auto& d = s.distortion;
   nlohmann::ordered_json j;
   j["input"] = s.input;
   j["method"] = s.method;
@@ -57,14 +58,9 @@ inline nlohmann::ordered_json stats_json(const Run_summary& s)
   j["vertices"] = s.vertices;
   j["faces"] = s.faces;
   j["repaired_edges"] = s.repaired_edges;
-  j["measures"] = {{"flipped_faces", d.flipped_faces},
-                   {"symmetric_stretch", d.symmetric_stretch},
-                   {"l2_stretch", d.l2_stretch},
-                   {"linf_stretch", d.linf_stretch},
-                   {"inverse_l2_stretch", d.inverse_l2_stretch},
-                   {"area_distortion", d.area_distortion},
-                   {"area_distortion_95", d.area_distortion_95},
-                   {"angle_distortion", d.angle_distortion}};
+  nlohmann::ordered_json measures = nlohmann::ordered_json::object();
+  for_each_distortion_field(s.distortion, [&measures](const char* name, auto value) { measures[name] = value; });
+  j["measures"] = measures;
   nlohmann::ordered_json seconds = nlohmann::ordered_json::object();
   for(const auto& phase : s.seconds)
     seconds[phase.first] = phase.second;

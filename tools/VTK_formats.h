@@ -5,8 +5,8 @@
 #ifndef CYLINDRICAL_PARAMETERIZATION_VTK_FORMATS_H
 #define CYLINDRICAL_PARAMETERIZATION_VTK_FORMATS_H
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
+#include "Tool_mesh.h"
+
 #include <CGAL/Surface_mesh_parameterization/IO/Vertex_attributes.h>
 #include <CGAL/Surface_mesh_parameterization/IO/read_tubular_mesh.h>
 
@@ -21,10 +21,9 @@
 namespace vtk_formats {
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
-using Kernel = CGAL::Simple_cartesian<double>;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using UV_map = Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_2>;
-using Turns_map = Mesh::Property_map<Mesh::Halfedge_index, int>;
+using tool_mesh::Mesh;
+using tool_mesh::Turns_map;
+using tool_mesh::UV_map;
 
 /// The module's entry points, as `IO::read_VTK_tubular_mesh()` and `IO::write_cylindrical_VTP()`.
 struct Functions

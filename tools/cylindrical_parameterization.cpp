@@ -6,6 +6,7 @@
 #include "Sampling_outputs.h"
 #include "Solver_threads.h"
 #include "Stats_json.h"
+#include "Tool_mesh.h"
 #include "Transparent_huge_pages.h"
 #include "VTK_formats.h"
 
@@ -36,8 +37,8 @@
 #include <sstream>
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
-using Kernel = CGAL::Simple_cartesian<double>;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using tool_mesh::Kernel;
+using tool_mesh::Mesh;
 using halfedge_descriptor = boost::graph_traits<Mesh>::halfedge_descriptor;
 
 namespace {
