@@ -34,6 +34,15 @@ struct Tool_run
     return number_in(parsed, key);
   }
 
+  /// The seconds of phase `key` of the JSON's "seconds" ("height", "splits", ...), NaN if absent.
+  double phase(const std::string& key) const
+  {
+    const nlohmann::json parsed = nlohmann::json::parse(json, nullptr, false);
+    if(!parsed.is_object() || !parsed.contains("seconds"))
+      return std::nan("");
+    return number_in(parsed["seconds"], key);
+  }
+
 private:
   static double number_in(const nlohmann::json& j, const std::string& key)
   {
