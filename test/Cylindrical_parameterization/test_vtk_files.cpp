@@ -346,11 +346,14 @@ TEST(VTKFiles, LegacyFileCutInsideItsFieldDataIsRefused)
 TEST(IsolatedCall, CrashesAndExceptionsOfTheChildAreFailures)
 {
   namespace CYL = CGAL::Surface_mesh_parameterization::internal::Cylindrical;
-  const CYL::Isolated_result big = CYL::run_isolated([] { return std::string(3 << 20, 'x') + "end"; });
+  const CYL::Isolated_result big = CYL::run_isolated([](bool in_child) {
+    return std::string(3 << 20, in_child ? 'x' : 'p') + "end";
+  });
   EXPECT_TRUE(big.completed);
   EXPECT_EQ(big.bytes.size(), (3u << 20) + 3);
   EXPECT_EQ(big.bytes.substr(big.bytes.size() - 3), "end");
-  const CYL::Isolated_result crash = CYL::run_isolated([]() -> std::string {
+  EXPECT_EQ(big.bytes[0], 'x'); // made in the child
+  const CYL::Isolated_result crash = CYL::run_isolated([](bool) -> std::string {
     std::signal(SIGSEGV, SIG_DFL); // the default action, also under a sanitizer's handler
     std::raise(SIGSEGV);
     return "not reached";
@@ -358,7 +361,7 @@ TEST(IsolatedCall, CrashesAndExceptionsOfTheChildAreFailures)
   EXPECT_FALSE(crash.completed);
   EXPECT_TRUE(crash.bytes.empty());
   EXPECT_NE(crash.failure.find("signal " + std::to_string(SIGSEGV)), std::string::npos) << crash.failure;
-  const CYL::Isolated_result thrown = CYL::run_isolated([]() -> std::string { throw std::runtime_error("no"); });
+  const CYL::Isolated_result thrown = CYL::run_isolated([](bool) -> std::string { throw std::runtime_error("no"); });
   EXPECT_FALSE(thrown.completed);
   EXPECT_EQ(thrown.failure, "failed with an exception");
 

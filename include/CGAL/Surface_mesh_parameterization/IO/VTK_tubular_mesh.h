@@ -30,6 +30,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -464,7 +465,13 @@ Tubular_mesh_reading read_VTK_tubular_mesh(const std::string& path, TriangleMesh
     // a child process, and VTK's global message routing is held for the duration.
     std::lock_guard<std::mutex> vtk_lock(cyl::VTK_message_capture::mutex());
     const cyl::Isolated_result isolated =
-      cyl::run_isolated([&path, &ext]() { return cyl::read_VTK_soup_in_this_process(path, ext).bytes(); });
+      cyl::run_isolated([&path, &ext](bool in_child) {
+        // VTK's thread pool (TBB here) may have been started by the parent, whose threads
+        // the child does not have: the child reads sequentially
+        if(in_child)
+          vtkSMPTools::SetBackend("Sequential");
+        return cyl::read_VTK_soup_in_this_process(path, ext).bytes();
+      });
     if(!isolated.completed)
       return fail(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh,
                   "cannot read '" + path + "': VTK's reader " + isolated.failure + " on it (a malformed file?)");

@@ -33,9 +33,12 @@ struct Isolated_result
   std::string failure;    ///< otherwise, how the child ended ("crashed with signal 11 (...)")
 };
 
-/// \brief runs `produce` (a callable returning `std::string`) in a child process and
-/// returns its bytes; a child that crashes, throws or is killed gives `completed == false`.
+/// \brief runs `produce(in_child)` (a callable returning `std::string`) in a child process
+/// and returns its bytes; a child that crashes, throws or is killed gives `completed == false`.
 /// The child writes to a pipe that the parent drains before it waits, so any size works.
+/// `in_child` is false when `produce` runs in the calling process instead: only a child may
+/// change process-wide settings (no thread pool survives a fork, so a child must not use one
+/// the parent started).
 template <class Produce>
 Isolated_result run_isolated(Produce&& produce)
 {
@@ -51,7 +54,7 @@ Isolated_result run_isolated(Produce&& produce)
       int status = 0;
       try
       {
-        const std::string bytes = produce();
+        const std::string bytes = produce(true);
         for(std::size_t done = 0; done < bytes.size();)
         {
           const ssize_t n = ::write(fds[1], bytes.data() + done, bytes.size() - done);
@@ -103,7 +106,7 @@ Isolated_result run_isolated(Produce&& produce)
     ::close(fds[0]);
   }
 #endif
-  result.bytes = produce();
+  result.bytes = produce(false);
   result.completed = true;
   return result;
 }
