@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_named_parameters.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Cut_and_glue.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterizer_base.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <new>
 
@@ -141,8 +142,6 @@ Cut_and_glue_stages cut_and_glue_cylindrical_stages(
   const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::halfedge_descriptor first_border,
   Cut_and_glue_planar_method method, const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   namespace CI = internal::Cylindrical;
   Cut_and_glue_stages stages;
   stages.method = method;
@@ -152,8 +151,7 @@ Cut_and_glue_stages cut_and_glue_cylindrical_stages(
     stages.optimized.message = "not run: an earlier stage failed";
     return stages;
   };
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   try
   {
     const Tube_check_result input = check_tubular_mesh(tm, CGAL::parameters::vertex_point_map(vpm));

@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -119,10 +120,7 @@ Cylindrical_distortion measure_cylindrical_distortion(const TriangleMesh& tm, Ve
                                                       HalfedgeTurnsMap turns_map, double height,
                                                       const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);
   return internal::Cylindrical::measure_distortion(view.mesh(), map);
@@ -146,10 +144,7 @@ std::vector<double> cylindrical_face_symmetric_stretch(const TriangleMesh& tm, V
                                                        HalfedgeTurnsMap turns_map, double height,
                                                        const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);
   const auto& mesh = view.mesh();

@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_CYLINDRICAL_ORIENTATION_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -59,11 +60,8 @@ typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
 nearest_border_halfedge(const TriangleMesh& tm, const Query& query,
                         const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   using GT = boost::graph_traits<TriangleMesh>;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   typename GT::halfedge_descriptor best = GT::null_halfedge();
   double best_distance = std::numeric_limits<double>::infinity();
   for(typename GT::halfedge_descriptor h : halfedges(tm))
@@ -96,11 +94,8 @@ typename boost::graph_traits<TriangleMesh>::vertex_descriptor
 nearest_boundary_vertex(const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::halfedge_descriptor bhd,
                         const Query& query, const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   using GT = boost::graph_traits<TriangleMesh>;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   typename GT::vertex_descriptor best = GT::null_vertex();
   double best_distance = std::numeric_limits<double>::infinity();
   for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_face(bhd, tm))

@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -150,10 +151,7 @@ Cylindrical_map_check check_cylindrical_parameterization(
   VertexUVMap uvmap, HalfedgeTurnsMap turns_map, double height,
   const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   view.label_boundaries(first_border);
   const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);

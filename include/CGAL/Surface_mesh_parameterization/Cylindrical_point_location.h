@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Named_function_parameters.h>
@@ -301,10 +302,7 @@ public:
                              double height, const NamedParameters& np = parameters::default_values())
   {
     CGAL_precondition(height > 0);
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    const Vpm vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                     get_const_property_map(CGAL::vertex_point, tm));
+    const Vpm vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
     internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
     m_map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);
     m_mesh = view.mesh();

@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_TUBULAR_MESH_CHECK_H
 
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -213,10 +214,7 @@ Tube_check_result check_tubular_mesh(const TriangleMesh& tm,
                                      const NamedParameters& np = parameters::default_values())
 {
   using namespace internal::Cylindrical;
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
 
   if(num_faces(tm) == 0)
     return make_defect(ERROR_EMPTY_MESH, Tube_defect::Empty_mesh, "the mesh has no faces");

@@ -6,6 +6,7 @@
 
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -38,10 +39,7 @@ bool write_cylindrical_OBJ(std::ostream& os, const TriangleMesh& tm, VertexUVMap
                            const std::string& material = "cylindrical_texture",
                            const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   const auto map = internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, 1.0);
   const auto& mesh = view.mesh();

@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/IO/Geometry_image_files.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -145,10 +146,7 @@ bool write_textured_cylindrical_OBJ(std::ostream& os, const TriangleMesh& tm, Ve
                                     const std::string& material = "cylindrical_isolines",
                                     const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   Surface_mesh_parameterization::internal::Cylindrical::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   const auto map = Surface_mesh_parameterization::internal::Cylindrical::read_cylindrical_map(view, uvmap, turns_map, height);
   const auto& mesh = view.mesh();

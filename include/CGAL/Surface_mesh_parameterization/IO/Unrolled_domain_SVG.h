@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Vertex_point_map.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -105,10 +106,7 @@ bool write_unrolled_domain_SVG(std::ostream& os, const TriangleMesh& tm, VertexU
                                const NamedParameters& np = parameters::default_values())
 {
   namespace ic = Surface_mesh_parameterization::internal::Cylindrical;
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::Cylindrical::const_vertex_point_map(tm, np);
   ic::Tube_mesh_view<TriangleMesh> view(tm, vpm);
   const ic::Cylindrical_map map = ic::read_cylindrical_map(view, uvmap, turns_map, height);
   const ic::Tube_mesh& mesh = view.mesh();
