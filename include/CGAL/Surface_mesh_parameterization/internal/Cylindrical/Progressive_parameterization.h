@@ -24,6 +24,7 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <chrono>
 #include <functional>
@@ -192,6 +193,16 @@ private:
 
   double lifted_u(int f, int i) const { return m_u[m_replay->face(f)[i]] + m_offset[3 * f + i]; }
 
+  /// The corners of face `f` in the unrolled plane: (2π lifted u, v).
+  std::array<Vec2, 3> unrolled_corners(int f) const
+  {
+    const Triangle& t = m_replay->face(f);
+    std::array<Vec2, 3> p;
+    for(int i = 0; i < 3; ++i)
+      p[i] = {Cylinder_domain_traits::unrolled_period() * lifted_u(f, i), m_v[t[i]]};
+    return p;
+  }
+
   /// Moves `vertex` by `du` (lifted, in turns) to height `v`; its corners absorb the wrap.
   void move_vertex(int vertex, double du, double v)
   {
@@ -354,15 +365,12 @@ private:
   {
     m_area = active_surface_area();
     Height_stretch_model model(m_height, m_area);
-    const double period = Cylinder_domain_traits::unrolled_period();
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
     {
       if(!m_replay->is_active_face(static_cast<int>(f)))
         continue;
       const Triangle& t = m_replay->face(static_cast<int>(f));
-      Vec2 p[3];
-      for(int i = 0; i < 3; ++i)
-        p[i] = {period * lifted_u(static_cast<int>(f), i), m_v[t[i]]};
+      const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
       if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
         return m_height; // not expected (the map is fold-free); keep the height
     }
@@ -604,16 +612,13 @@ private:
   double total_energy() const
   {
     const double scale = surface_scale(m_area, m_height);
-    const double period = Cylinder_domain_traits::unrolled_period();
     double energy = 0;
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
     {
       if(!m_replay->is_active_face(static_cast<int>(f)))
         continue;
       const Triangle& t = m_replay->face(static_cast<int>(f));
-      Vec2 p[3];
-      for(int i = 0; i < 3; ++i)
-        p[i] = {period * lifted_u(static_cast<int>(f), i), m_v[t[i]]};
+      const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
       energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
                                          m_mesh.points[t[2]], scale);
     }
