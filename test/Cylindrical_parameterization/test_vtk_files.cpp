@@ -82,6 +82,24 @@ Map harmonic_map(Mesh& mesh)
   return m;
 }
 
+// The samples of the 33x17 images `xs` (an attribute equal to x) and `ps` (one equal to
+// the position) that differ from the geometry image's channels.
+std::size_t samples_differing_from_positions(const SMP::Cylindrical_geometry_image& geometry,
+                                             const SMP::Cylindrical_attribute_image& xs,
+                                             const SMP::Cylindrical_attribute_image& ps)
+{
+  std::size_t differing = 0;
+  for(int j = 0; j < 17; ++j)
+    for(int i = 0; i < 33; ++i)
+    {
+      const auto p = geometry.position(i, j);
+      differing += xs.value(i, j) != p[0];
+      for(int c = 0; c < 3; ++c)
+        differing += ps.value(i, j, c) != p[c];
+    }
+  return differing;
+}
+
 // Reads `path`, maps it, and checks that the attribute "x" (scalar) and "position"
 // (vector) give the geometry image's channels bit for bit.
 void expect_attributes_match_positions(const std::string& path, bool vtk)
@@ -106,16 +124,7 @@ void expect_attributes_match_positions(const std::string& path, bool vtk)
     SMP::make_cylindrical_attribute_image(mesh, locator, SMP::IO::make_vertex_attribute_map(mesh, *position), 33, 17);
   ASSERT_EQ(xs.channels, 1u);
   ASSERT_EQ(ps.channels, 3u);
-  std::size_t differing = 0;
-  for(int j = 0; j < 17; ++j)
-    for(int i = 0; i < 33; ++i)
-    {
-      const auto p = geometry.position(i, j);
-      differing += xs.value(i, j) != p[0];
-      for(int c = 0; c < 3; ++c)
-        differing += ps.value(i, j, c) != p[c];
-    }
-  EXPECT_EQ(differing, 0u) << path;
+  EXPECT_EQ(samples_differing_from_positions(geometry, xs, ps), 0u) << path;
 }
 
 // Reads a broken file: the code, an empty mesh and no attributes, and VTK printed nothing.
@@ -200,16 +209,7 @@ TEST(VTKFiles, PlyVertexPropertiesAreAttributes)
   const auto xs = SMP::make_cylindrical_attribute_image(read, locator, SMP::IO::make_vertex_attribute_map(read, x), 33, 17);
   const auto ps =
     SMP::make_cylindrical_attribute_image(read, locator, SMP::IO::make_vertex_attribute_map(read, *position), 33, 17);
-  std::size_t differing = 0;
-  for(int j = 0; j < 17; ++j)
-    for(int i = 0; i < 33; ++i)
-    {
-      const auto p = geometry.position(i, j);
-      differing += xs.value(i, j) != p[0];
-      for(int c = 0; c < 3; ++c)
-        differing += ps.value(i, j, c) != p[c];
-    }
-  EXPECT_EQ(differing, 0u);
+  EXPECT_EQ(samples_differing_from_positions(geometry, xs, ps), 0u);
 }
 
 TEST(VTKFiles, VtpAndPlyOutputsAreReadBackByVTK)
