@@ -193,21 +193,26 @@ private:
   std::vector<double> m_key;
 };
 
-/// The collapse engine. Each alive vertex `v` with a legal collapse sits in the heap with
-/// its cheapest legal target. A collapse `r -> k` changes the neighbourhoods of `k` and
-/// of the neighbours of `r`, all of them neighbours of `k` afterwards, and the quadric of
-/// `k`; the legality or cost of a collapse `w -> x` can only change when `w` or `x` is
-/// one of them and `w` is adjacent to `k` (otherwise their common neighbours, the faces of
-/// `w` and both quadrics are unchanged), so re-evaluating `k` and its neighbours keeps
-/// every entry exact, except for the boundary-size rule, which only ever forbids more and
-/// is re-checked when an entry is popped.
+/// The collapse engine. Each alive vertex `v` that may have a legal collapse sits in the
+/// heap, keyed either by the cost of its cheapest legal target ("exact") or by the cost
+/// of its cheapest target, legal or not (a lower bound, made exact only when it reaches
+/// the top: most entries are replaced before they do, and the legality tests are most of
+/// the cost). A popped exact entry is then the cheapest legal collapse of the whole mesh,
+/// as every other entry's exact key is at least its bound: the sequence is the one of a
+/// heap of exact keys. A collapse `r -> k` changes the neighbourhoods of `k` and of the
+/// neighbours of `r`, all of them neighbours of `k` afterwards, and the quadric of `k`;
+/// the legality or cost of a collapse `w -> x` can only change when `w` or `x` is one of
+/// them and `w` is adjacent to `k` (otherwise their common neighbours, the faces of `w`
+/// and both quadrics are unchanged), so re-keying `k` and its neighbours keeps every exact
+/// entry exact, except for the boundary-size rule, which only ever forbids more and is
+/// re-checked when an entry is popped.
 class Builder
 {
 public:
   Builder(const Tube_mesh& mesh, const Progressive_mesh_options& options)
     : m_mesh(mesh), m_options(options), m_n(mesh.number_of_vertices()),
       m_faces(mesh.faces), m_face_alive(mesh.faces.size(), 1), m_vf(m_n), m_q(m_n),
-      m_alive(m_n, 0), m_target(m_n, -1), m_heap(m_n), m_mark(m_n, 0), m_mark2(m_n, 0)
+      m_alive(m_n, 0), m_target(m_n, -1), m_exact(m_n, 0), m_heap(m_n), m_mark(m_n, 0), m_mark2(m_n, 0)
   {
     m_geometric = options.max_normal_angle >= 0;
     m_cos_max = std::cos(options.max_normal_angle * 3.14159265358979323846 / 180.0);
@@ -217,12 +222,16 @@ public:
   {
     init();
     for(int v = 0; v < m_n; ++v)
-      if(m_alive[v]) update_vertex(v);
+      if(m_alive[v]) schedule_vertex(v);
     int forced = 0;
     bool forcing = false;
     for(;;) {
       while(m_alive_count > 6 && !m_heap.empty()) {
         const int r = m_heap.top();
+        if(!m_exact[r]) {
+          update_vertex(r);
+          continue;
+        }
         const int k = m_target[r];
         int edge_faces[2];
         int n_edge_faces;
@@ -238,7 +247,7 @@ public:
       m_geometric = false;
       forcing = true;
       for(int v = 0; v < m_n; ++v)
-        if(m_alive[v]) update_vertex(v);
+        if(m_alive[v]) schedule_vertex(v);
     }
     return result(forced);
   }
@@ -397,13 +406,9 @@ private:
     return true;
   }
 
-  /// Puts `v` in the heap with its cheapest legal collapse, or takes it out.
-  void update_vertex(int v)
+  /// The targets `v` may collapse into, with their costs, into `m_candidates`.
+  void candidates(int v)
   {
-    if(!m_alive[v]) {
-      m_heap.remove(v);
-      return;
-    }
     neighbors(v, m_nbrs);
     m_candidates.clear();
     const int lv = label(v);
@@ -411,6 +416,35 @@ private:
       if(lv != INTERIOR && (label(x) != lv || m_boundary_count[lv] <= 3)) continue;
       m_candidates.emplace_back(cost(v, x), x);
     }
+  }
+
+  /// Puts `v` in the heap keyed by its cheapest target, legal or not (a lower bound of
+  /// its exact key), or takes it out when it has none.
+  void schedule_vertex(int v)
+  {
+    m_exact[v] = 0;
+    m_target[v] = -1;
+    if(!m_alive[v]) {
+      m_heap.remove(v);
+      return;
+    }
+    candidates(v);
+    if(m_candidates.empty()) {
+      m_heap.remove(v);
+      return;
+    }
+    m_heap.set(v, std::min_element(m_candidates.begin(), m_candidates.end())->first);
+  }
+
+  /// Puts `v` in the heap with its cheapest legal collapse (an exact key), or takes it out.
+  void update_vertex(int v)
+  {
+    m_exact[v] = 1;
+    if(!m_alive[v]) {
+      m_heap.remove(v);
+      return;
+    }
+    candidates(v);
     std::sort(m_candidates.begin(), m_candidates.end());
     int edge_faces[2];
     int n_edge_faces;
@@ -472,8 +506,8 @@ private:
     m_target[r] = -1;
 
     neighbors(k, m_ring);
-    update_vertex(k);
-    for(int w : m_ring) update_vertex(w);
+    schedule_vertex(k);
+    for(int w : m_ring) schedule_vertex(w);
   }
 
   Progressive_mesh result(int forced)
@@ -508,6 +542,7 @@ private:
   std::vector<Quadric> m_q;
   std::vector<char> m_alive;
   std::vector<int> m_target;
+  std::vector<char> m_exact; // the heap key of the vertex is exact, not a lower bound
   Vertex_heap m_heap;
   std::vector<unsigned> m_mark, m_mark2;
   unsigned m_stamp = 0, m_stamp2 = 0;
