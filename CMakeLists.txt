@@ -21,6 +21,7 @@ option(CYLINDRICAL_BUILD_BENCHMARKS "Build the benchmark binaries" ON)
 option(CYLINDRICAL_BUILD_PYTHON "Build the Python module (when pybind11 and NumPy are found)" ON)
 option(CYLINDRICAL_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
 option(CYLINDRICAL_USE_VTK "Read and write VTK files (.vtp, .vtk) when VTK is found" ON)
+option(CYLINDRICAL_USE_TBB "Run the progressive method's passes on all cores with TBB when found" ON)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -61,6 +62,24 @@ if(CYLINDRICAL_USE_CHOLMOD)
 endif()
 if(NOT CYLINDRICAL_HAVE_CHOLMOD)
   message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT (CHOLMOD not found)")
+endif()
+
+# TBB (Debian's libtbb-dev): the passes of the progressive method over all vertices run
+# on all cores, the vertices of one colour in parallel. CGAL's convention: the library
+# target links TBB::tbb and defines CGAL_LINKED_WITH_TBB. Without it the passes run on
+# one thread, with the same result.
+set(CYLINDRICAL_HAVE_TBB FALSE)
+if(CYLINDRICAL_USE_TBB)
+  find_package(TBB CONFIG QUIET)
+  if(TBB_FOUND)
+    target_link_libraries(CGAL_Cylindrical_parameterization INTERFACE TBB::tbb)
+    target_compile_definitions(CGAL_Cylindrical_parameterization INTERFACE CGAL_LINKED_WITH_TBB)
+    set(CYLINDRICAL_HAVE_TBB TRUE)
+    message(STATUS "Parallel passes: TBB ${TBB_VERSION}")
+  endif()
+endif()
+if(NOT CYLINDRICAL_HAVE_TBB)
+  message(STATUS "Parallel passes: off (CYLINDRICAL_USE_TBB is OFF, or TBB not found; Debian: libtbb-dev)")
 endif()
 
 # OpenImageIO: only IO/Geometry_image_EXR.h (OpenEXR) and the tests, which read the

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev
           libboost-program-options-dev nlohmann-json3-dev
-          libsuitesparse-dev libgtest-dev libbenchmark-dev libpng-dev
+          libsuitesparse-dev libtbb-dev libgtest-dev libbenchmark-dev libpng-dev
           libopenimageio-dev libvtk9-dev pkg-config
           doxygen graphviz clang libclang-rt-14-dev libcgal-demo
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)

@@ -175,6 +175,7 @@ inline Map_outcome compute_map(const Soup& soup, const Map_options& options, con
                .automatic_cylinder_height(options.automatic_height)
                .optimal_cylinder_height(options.optimal_height)
                .refresh_factor(options.refresh_factor)
+               .number_of_threads(out.solver_threads)
                .progress_callback(progress));
     out.code = parameterizer.parameterize(mesh, bhd, uvmap);
     out.report = parameterizer.report();

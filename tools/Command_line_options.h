@@ -28,7 +28,7 @@ struct Command_line_options
   std::string geometry_image_output;
   std::string remesh;
   bool texture = false;
-  int threads = 0;               // of the solver's dense kernels; 0: the idle cores
+  int threads = 0;               // of the solver's dense kernels and the progressive passes; 0: the idle cores
   bool quiet = false;
   bool help = false;
   std::vector<std::string> attributes; // --attribute NAME: P_NAME.pfm each
@@ -72,7 +72,8 @@ inline po::options_description visible_options(Command_line_options& o, Unparsed
     ("stats-json", po::value(&o.stats_json)->value_name("FILE"),
      "distortion measures, height, counts and phase times as JSON")
     ("threads", po::value(&u.threads)->value_name("N"),
-     "threads of the linear solver's dense kernels (default: the idle cores)")
+     "threads of the linear solver's dense kernels and of the progressive method's passes, whose map "
+     "is the same for any number (default: the idle cores)")
     ("quiet", po::bool_switch(&o.quiet), "no progress or summary on standard error")
     ("help,h", po::bool_switch(&o.help), "this text");
   po::options_description orientation("Orientation (maps of different tubes line up)");

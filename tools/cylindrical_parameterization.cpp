@@ -223,6 +223,7 @@ int map_one(const Command_line_options& options, Input_outcome& outcome)
                .automatic_cylinder_height(options.automatic_height)
                .optimal_cylinder_height(options.optimal_height)
                .refresh_factor(options.refresh_factor)
+               .number_of_threads(summary.solver_threads)
                .progress_callback(std::function<bool(double)>(std::ref(bar))));
     code = parameterizer.parameterize(mesh, bhd, uvmap);
     report = parameterizer.report();
@@ -354,7 +355,7 @@ int run_batch(const Command_line_options& options)
         close(fds[0]);
         Command_line_options member = batch_member(options, next);
         member.quiet = true;
-        set_solver_threads(threads_per_job);
+        member.threads = threads_per_job; // the BLAS's and the progressive passes'
         Input_outcome outcome;
         int status = 1;
         try

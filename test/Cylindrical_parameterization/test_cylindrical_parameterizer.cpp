@@ -152,6 +152,29 @@ TEST(CylindricalParameterizer, SameInputSameOutput)
     ASSERT_EQ(ma.turns[h], mb.turns[h]);
 }
 
+// The passes over all vertices run the vertices of one colour in parallel: the map must
+// not depend on the number of threads, bit for bit (a tube large enough for the colour
+// classes to be split between threads).
+TEST(CylindricalParameterizer, SameMapForAnyNumberOfThreads)
+{
+  Mesh one;
+  SMP::make_tube(SMP::Tube_shape::Bent, 20000, one);
+  const Mapped reference = map_tube(one, SMP::parameters::number_of_threads(1).optimal_cylinder_height(true));
+  expect_valid(one, reference, "one thread");
+  for(int threads : {2, 3, 0})
+  {
+    Mesh mesh;
+    SMP::make_tube(SMP::Tube_shape::Bent, 20000, mesh);
+    const Mapped m = map_tube(mesh, SMP::parameters::number_of_threads(threads).optimal_cylinder_height(true));
+    ASSERT_EQ(m.code, SMP::OK) << threads << " threads: " << m.message;
+    EXPECT_EQ(m.height, reference.height) << threads << " threads";
+    for(auto v : vertices(mesh))
+      ASSERT_EQ(m.uv[v], reference.uv[v]) << threads << " threads, vertex " << v;
+    for(auto h : halfedges(mesh))
+      ASSERT_EQ(m.turns[h], reference.turns[h]) << threads << " threads, halfedge " << h;
+  }
+}
+
 TEST(CylindricalParameterizer, HostileGeometry)
 {
   {
@@ -212,6 +235,11 @@ TEST(CylindricalParameterizer, BadParametersAreRejected)
   Mesh other;
   SMP::make_tube(SMP::Tube_shape::Straight, 500, other);
   EXPECT_EQ(map_tube(other, SMP::parameters::cylinder_height(0.0)).code, SMP::ERROR_WRONG_PARAMETER);
+  Mesh third;
+  SMP::make_tube(SMP::Tube_shape::Straight, 500, third);
+  const Mapped negative_threads = map_tube(third, SMP::parameters::number_of_threads(-1));
+  EXPECT_EQ(negative_threads.code, SMP::ERROR_WRONG_PARAMETER);
+  EXPECT_NE(negative_threads.message.find("threads"), std::string::npos) << negative_threads.message;
 }
 
 TEST(CylindricalParameterizer, WorksOnPolyhedronThroughCgalParameterize)

@@ -240,6 +240,39 @@ TEST(OptimalHeight, NamedParameterReportsTheHeightFound)
   EXPECT_EQ(over_fixed.height, m.height);
 }
 
+// The optimal height starts from the conformal modulus of a coarse level: the run has no
+// solve of its own on the input (no "height" phase, which the conformal height has), and
+// lands on the height a start from the input's conformal modulus finds.
+TEST(OptimalHeight, StartFromACoarseLevelNeedsNoSolveOnTheInputAndFindsTheSameHeight)
+{
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Bow, 20000, mesh);
+  auto has_height_phase = [](const SMP::Cylindrical_parameterization_report& r) {
+    return std::any_of(r.phase_seconds.begin(), r.phase_seconds.end(),
+                       [](const auto& phase) { return phase.first == "height"; });
+  };
+  auto uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+  auto turns = mesh.add_property_map<Mesh::Halfedge_index, int>("h:turns", 0).first;
+  Progressive optimal(turns, SMP::parameters::optimal_cylinder_height(true));
+  ASSERT_EQ(optimal.parameterize(mesh, SMP::first_boundary_halfedge(mesh), uv), SMP::OK) << optimal.report().message;
+  EXPECT_FALSE(has_height_phase(optimal.report()));
+  Progressive automatic(turns, SMP::parameters::automatic_cylinder_height(true));
+  ASSERT_EQ(automatic.parameterize(mesh, SMP::first_boundary_halfedge(mesh), uv), SMP::OK);
+  EXPECT_TRUE(has_height_phase(automatic.report()));
+
+  CI::Tube_mesh_view<Mesh> view(mesh, get(CGAL::vertex_point, mesh));
+  view.label_boundaries(SMP::first_boundary_halfedge(mesh));
+  CI::Progressive_options options;
+  options.optimize_height = true;
+  CI::Progressive_parameterization from_input(view.mesh(), options);
+  CI::Cylindrical_map map;
+  map.height = CI::conformal_height(view.mesh());
+  std::string message;
+  ASSERT_EQ(from_input.run(map, message, [](const char*) {}), SMP::OK) << message;
+  EXPECT_NE(from_input.statistics().heights.front(), optimal.report().height);
+  EXPECT_NEAR(optimal.report().height, map.height, 5e-3 * map.height); // the rounds stop within 1e-3 of the fixed point
+}
+
 TEST(OptimalHeight, LinearMapKeepsItsConformalHeight)
 {
   Mesh mesh;

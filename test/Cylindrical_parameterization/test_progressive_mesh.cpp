@@ -4,6 +4,7 @@
 // no interior edge joining two vertices of one boundary), the base is the 6-vertex prism,
 // the replay restores the input exactly, and the construction is deterministic.
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_table.h>
 
 #include <gtest/gtest.h>
 
@@ -479,6 +480,44 @@ TEST(ProgressiveMesh, Deterministic)
     EXPECT_TRUE(x.removed == y.removed && x.kept == y.kept && x.left_face == y.left_face &&
                 x.right_face == y.right_face && x.changed_begin == y.changed_begin &&
                 x.changed_end == y.changed_end) << "split " << i;
+  }
+}
+
+// The table of stars the parallel passes read: each active vertex's star as the replay
+// gives it, each active vertex in exactly one colour class, classes in vertex order, and
+// no two vertices of a class neighbours (checked on the stars of the replay itself).
+TEST(StarTable, ColourClassesHoldNoNeighboursAndEveryStarIsTheReplays)
+{
+  Tube_mesh m = make_tube(24, 30, 0.2, 0.02, true, 31);
+  random_flips(m, 400, 32);
+  const Cyl::Progressive_mesh pm = Cyl::build_progressive_mesh(m);
+  Cyl::Progressive_mesh_replay replay(pm);
+  const int n = m.number_of_vertices();
+  for(std::size_t level : {pm.splits.size() / 3, pm.splits.size()})
+  {
+    while(replay.next_split_index() < level) replay.apply_next_split();
+    Cyl::Star_table table;
+    table.build(replay, n);
+    std::vector<int> class_of(n, -1);
+    for(std::size_t c = 0; c < table.colour_classes().size(); ++c) {
+      const std::vector<int>& members = table.colour_classes()[c];
+      EXPECT_FALSE(members.empty()) << "class " << c;
+      EXPECT_TRUE(std::is_sorted(members.begin(), members.end())) << "class " << c;
+      for(int v : members) {
+        ASSERT_EQ(class_of[v], -1) << "vertex " << v << " in two classes";
+        class_of[v] = static_cast<int>(c);
+      }
+    }
+    for(int v = 0; v < n; ++v) {
+      const Cyl::Vertex_star expected = replay.ordered_star(v);
+      const Cyl::Star_view s = table.star(v);
+      EXPECT_EQ(std::vector<int>(s.neighbors.begin(), s.neighbors.end()), expected.neighbors) << "vertex " << v;
+      EXPECT_EQ(std::vector<int>(s.faces.begin(), s.faces.end()), expected.faces) << "vertex " << v;
+      if(!expected.faces.empty()) EXPECT_EQ(s.closed, expected.closed) << "vertex " << v;
+      EXPECT_EQ(class_of[v] >= 0, replay.is_active_vertex(v)) << "vertex " << v;
+      for(int w : expected.neighbors)
+        EXPECT_NE(class_of[v], class_of[w]) << "neighbours " << v << " and " << w << " share a colour";
+    }
   }
 }
 

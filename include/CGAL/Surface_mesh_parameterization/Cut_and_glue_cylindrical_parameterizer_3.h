@@ -100,7 +100,7 @@ public:
   }
 
 private:
-  static constexpr bool finds_automatic_height = false; // the driver computes it first
+  static bool finds_height(const internal::Cylindrical::Height_choice&) { return false; } // the driver computes it first
 
   Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
                      internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& report,

@@ -43,7 +43,7 @@ namespace Surface_mesh_parameterization {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{optimal_cylinder_height}
 ///     \cgalParamDescription{find the height that minimizes the symmetric stretch, as one
-///       more unknown of the optimization (from the conformal modulus); `report().height`
+///       more unknown of the optimization (starting from the conformal modulus of a coarse level of the progressive mesh); `report().height`
 ///       is the height found. Overrides `cylinder_height`, overridden by `automatic_cylinder_height(true)`}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
@@ -62,6 +62,10 @@ namespace Surface_mesh_parameterization {
 ///   \cgalParamNBegin{verify_each_split}
 ///     \cgalParamDescription{check the whole map after every vertex split (slow; for tests)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{the threads of the passes over all vertices (the map is the same for any number); 0: all the cores}
+///     \cgalParamType{`int` >= 0} \cgalParamDefault{0}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the vertex points, valid for every mesh the object maps}
@@ -92,6 +96,7 @@ public:
     m_options.refresh_factor = choose_parameter(get_parameter(np, internal_np::refresh_factor), 1.5);
     m_options.max_final_sweeps = choose_parameter(get_parameter(np, internal_np::max_final_sweeps), 10);
     m_options.verify_each_split = choose_parameter(get_parameter(np, internal_np::verify_each_split), false);
+    m_options.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0);
     m_options.progress = choose_parameter(get_parameter(np, internal_np::progress_callback),
                                           std::function<bool(double)>());
   }
@@ -107,7 +112,9 @@ public:
   }
 
 private:
-  static constexpr bool finds_automatic_height = false; // the driver computes it first
+  // The optimal height starts from the conformal modulus of a coarse level, which the
+  // method computes itself; the conformal height is the driver's.
+  static bool finds_height(const internal::Cylindrical::Height_choice& h) { return h.method_finds_height(); }
 
   Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>&,
                      internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& report,
@@ -116,6 +123,11 @@ private:
     if(!(m_options.refresh_factor > 1) || m_options.max_final_sweeps < 0)
     {
       report.message = "the refresh factor must be greater than 1 and the final sweeps at least 0";
+      return ERROR_WRONG_PARAMETER;
+    }
+    if(m_options.threads < 0)
+    {
+      report.message = "the number of threads must be at least 0 (0: all the cores)";
       return ERROR_WRONG_PARAMETER;
     }
     internal::Cylindrical::Progressive_options options = m_options;

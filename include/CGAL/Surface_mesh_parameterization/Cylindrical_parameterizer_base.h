@@ -168,7 +168,7 @@ private:
       [&self](const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
               internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& run_report,
               internal::Cylindrical::Phase_timer& timer) { return self.compute(tube, opposite, map, run_report, timer); },
-      Derived::finds_automatic_height);
+      Derived::finds_height(m_height));
   }
 
   std::optional<Turns_map> turns_for_run(const TriangleMesh& mesh) const

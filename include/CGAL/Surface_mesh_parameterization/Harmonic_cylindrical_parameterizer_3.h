@@ -90,7 +90,7 @@ public:
 
 private:
   // The automatic height is computed with this map's factorization as preconditioner.
-  static constexpr bool finds_automatic_height = true;
+  static bool finds_height(const internal::Cylindrical::Height_choice&) { return true; }
 
   Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>& opposite,
                      internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report&,

@@ -20,8 +20,10 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Optimal_height.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parallel_loop.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_table.h>
 
 #include <algorithm>
 #include <array>
@@ -40,8 +42,9 @@ struct Progressive_options
 {
   double refresh_factor = 1.5;
   int max_final_sweeps = 10;
-  /// final sweeps stop when one improves the energy by less than this fraction
-  double final_tolerance = 1e-4;
+  /// final sweeps stop when one improves the energy by less than this fraction (a sweep
+  /// by colours gains a little less than a sweep in vertex order, whose tolerance was 1e-4)
+  double final_tolerance = 3e-5;
   /// Newton steps at most of the global optimizer (Global_stretch_optimizer.h); 0: none.
   /// It runs once, on the finest level of at most `global_vertex_limit` vertices: on the
   /// final mesh, followed by one sweep instead of the final sweeps, if it is that small;
@@ -54,6 +57,11 @@ struct Progressive_options
   /// start; before every global pass, between rounds of the global optimizer and before
   /// every final sweep, h becomes the exact minimizer of the stretch of the current map.
   bool optimize_height = false;
+  /// optimize_height with a height of 0 to start from: the start is the conformal modulus
+  /// of the level of the progressive mesh with this many vertices (or of the input, if
+  /// smaller), not of the input: the rounds on the height move it to the fixed point
+  /// anyway, and the input's own solve costs a fifth of the whole run at 800k faces
+  int start_height_vertices = 4000;
   /// h moves by less than this fraction: settled
   double height_tolerance = 1e-3;
   /// the level where the height is settled: the first with more than this many vertices
@@ -65,6 +73,9 @@ struct Progressive_options
   int max_fine_height_rounds = 1;
   /// check the whole map after every split (quadratic: for tests)
   bool verify_each_split = false;
+  /// threads of the passes over all vertices (0: all the cores); the map is the same for
+  /// any number
+  int threads = 0;
   /// fraction done in [0, 1]; returning false cancels
   std::function<bool(double)> progress;
 };
@@ -90,15 +101,14 @@ class Progressive_parameterization
 
 public:
   Progressive_parameterization(const Tube_mesh& mesh, const Progressive_options& options)
-    : m_mesh(mesh), m_options(options)
+    : m_mesh(mesh), m_options(options), m_loop(options.threads), m_workspaces(m_loop.slots())
   {}
 
-  /// Fills `map` (its height set by the caller). `message` says what failed.
+  /// Fills `map` (its height set by the caller, or 0 with `optimize_height`: the method
+  /// chooses the start). `message` says what failed.
   template <class PhaseCallback>
   Error_code run(Cylindrical_map& map, std::string& message, PhaseCallback end_phase)
   {
-    m_height = map.height;
-    m_statistics.heights.assign(1, m_height);
     const int nv = m_mesh.number_of_vertices();
     m_u.assign(nv, 0.0);
     m_v.assign(nv, 0.0);
@@ -106,6 +116,15 @@ public:
 
     m_pm = build_progressive_mesh(m_mesh);
     m_statistics.reached_prism = m_pm.reached_prism;
+    m_height = map.height;
+    if(!(m_height > 0) && m_options.optimize_height)
+      m_height = coarse_conformal_height();
+    if(!(m_height > 0) || !std::isfinite(m_height))
+    {
+      message = "the conformal modulus of a coarse level, the start of the height, could not be computed";
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    }
+    m_statistics.heights.assign(1, m_height);
     end_phase("progressive_mesh");
     if(!report_progress(0.0))
       return cancelled(message);
@@ -125,11 +144,13 @@ public:
       code = place_split_vertex(s, message);
       if(code != OK)
         return code;
-      optimize_vertex(s.removed);
-      m_replay->ordered_star(s.removed, m_star_after_split);
+      // the paper's order: the new vertex, its neighbours, the new vertex again; its
+      // star, found for the placement, stays as it is meanwhile
+      std::swap(m_star, m_star_after_split);
+      optimize_vertex_in(s.removed, m_star_after_split, m_workspaces[0]);
       for(int n : m_star_after_split.neighbors)
         optimize_vertex(n);
-      optimize_vertex(s.removed);
+      optimize_vertex_in(s.removed, m_star_after_split, m_workspaces[0]);
       const std::size_t active = m_replay->number_of_active_vertices();
       if(active > m_options.refresh_factor * vertices_at_last_pass)
       {
@@ -166,13 +187,14 @@ public:
       sweeps = std::min(sweeps, 1);
     }
     double energy = total_energy();
+    m_stars.build(*m_replay, m_mesh.number_of_vertices()); // the mesh is complete: its stars stay
     for(int sweep = 0; sweep < sweeps; ++sweep)
     {
       // with the height free, a sweep after h moved by more than the tolerance is not the last
       const double height_change = update_height();
       if(height_change > 0)
         energy = total_energy();
-      const double decrease = global_pass();
+      const double decrease = sweep_stars();
       ++m_statistics.final_sweeps;
       if(!report_progress(0.9 + 0.1 * double(sweep + 1) / sweeps))
         return cancelled(message);
@@ -203,8 +225,10 @@ private:
     return p;
   }
 
-  /// Moves `vertex` by `du` (lifted, in turns) to height `v`; its corners absorb the wrap.
-  void move_vertex(int vertex, double du, double v)
+  /// Moves `vertex` by `du` (lifted, in turns) to height `v`; its corners, in `faces`
+  /// (all the faces of the vertex), absorb the wrap.
+  template <class Faces>
+  void move_vertex(int vertex, double du, double v, const Faces& faces)
   {
     const double lifted = m_u[vertex] + du;
     const double wrapped = Cylinder_domain_traits::wrap(lifted);
@@ -212,7 +236,7 @@ private:
     m_u[vertex] = wrapped;
     m_v[vertex] = v;
     if(turns != 0)
-      for(int f : m_replay->incident_faces(vertex))
+      for(int f : faces)
       {
         const Triangle& t = m_replay->face(f);
         m_offset[3 * f + index_of(t, vertex)] += turns;
@@ -225,7 +249,8 @@ private:
   /// (u, v) as the checker decides it, once `vertex` is moved as `move_vertex(vertex, du, v)`
   /// would move it: a point inside the kernel of the relative, unrolled ring can still
   /// round to a face of the wrong sign in the user's coordinates.
-  bool stays_positive(int vertex, const Vertex_star& star, double du, double v) const
+  template <class Star>
+  bool stays_positive(int vertex, const Star& star, double du, double v) const
   {
     const double lifted = m_u[vertex] + du;
     const double wrapped = Cylinder_domain_traits::wrap(lifted);
@@ -250,7 +275,8 @@ private:
 
   /// The 1-ring of `vertex` lifted next to it: x in unrolled units relative to the
   /// vertex, y = v.
-  void lift_ring(int vertex, const Vertex_star& star, Lifted_ring& ring) const
+  template <class Star>
+  void lift_ring(int vertex, const Star& star, Lifted_ring& ring) const
   {
     ring.clear();
     ring.closed = star.closed;
@@ -271,38 +297,64 @@ private:
       add(star.faces.back(), star.neighbors.back());
   }
 
-  bool optimize_vertex(int vertex)
+  /// What one optimization of a vertex needs for itself: one per thread.
+  struct Vertex_workspace
   {
-    m_replay->ordered_star(vertex, m_star);
-    if(m_star.faces.empty())
-      return false;
-    lift_ring(vertex, m_star, m_ring);
+    Lifted_ring ring;
+    Local_optimizer optimizer;
+  };
+
+  /// Moves `vertex` to a better place in its star, if it finds one that stays valid;
+  /// returns the decrease of the energy (0: it did not move). Writes only the vertex's
+  /// own (u, v) and corner offsets, and reads only its star's: vertices of no common
+  /// face can be optimized at the same time.
+  template <class Star>
+  double optimize_vertex_in(int vertex, const Star& star, Vertex_workspace& w)
+  {
+    if(star.faces.empty())
+      return 0;
+    lift_ring(vertex, star, w.ring);
     const Vec2 start{0.0, m_v[vertex]};
-    const Local_optimization_result r = m_optimizer.optimize(m_ring, start);
+    const Local_optimization_result r = w.optimizer.optimize(w.ring, start);
     if(!(r.energy_after < r.energy_before) || r.point == start)
-      return false;
+      return 0;
     const double v = (m_mesh.boundary[vertex] == INTERIOR) ? r.point[1] : m_v[vertex];
     const double du = r.point[0] / Cylinder_domain_traits::unrolled_period();
-    if(!stays_positive(vertex, m_star, du, v))
-      return false;
-    m_last_decrease = r.energy_before - r.energy_after;
-    move_vertex(vertex, du, v);
-    return true;
+    if(!stays_positive(vertex, star, du, v))
+      return 0;
+    move_vertex(vertex, du, v, star.faces);
+    return r.energy_before - r.energy_after;
   }
 
-  /// One sweep over all active vertices; returns the energy decrease.
+  void optimize_vertex(int vertex)
+  {
+    m_replay->ordered_star(vertex, m_star);
+    optimize_vertex_in(vertex, m_star, m_workspaces[0]);
+  }
+
+  /// One pass over all active vertices; returns the energy decrease.
   double global_pass()
+  {
+    m_stars.build(*m_replay, m_mesh.number_of_vertices());
+    return sweep_stars();
+  }
+
+  /// One pass over the vertices of `m_stars`, one colour class after the other, the
+  /// vertices of a class in parallel; returns the energy decrease, summed in vertex
+  /// order so that it too is the same for any number of threads.
+  double sweep_stars()
   {
     m_area = active_surface_area();
     m_scale = surface_scale(m_area, m_height);
+    m_decrease.assign(m_mesh.number_of_vertices(), 0.0);
+    for(const std::vector<int>& vertices : m_stars.colour_classes())
+      m_loop.run(vertices.size(), [&](std::size_t i, int slot) {
+        const int vertex = vertices[i];
+        m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_workspaces[slot]);
+      });
     double decrease = 0;
-    for(int vertex = 0; vertex < m_mesh.number_of_vertices(); ++vertex)
-      if(m_replay->is_active_vertex(vertex))
-      {
-        m_last_decrease = 0;
-        if(optimize_vertex(vertex))
-          decrease += m_last_decrease;
-      }
+    for(double d : m_decrease)
+      decrease += d;
     return decrease;
   }
 
@@ -588,7 +640,7 @@ private:
     if(placement.status == KERNEL_PLACED_EXACT)
       ++m_statistics.exact_placements;
     const double v = on_boundary ? m_v[s.kept] : placement.point[1];
-    move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v);
+    move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v, m_star.faces);
     return OK;
   }
 
@@ -625,18 +677,17 @@ private:
     return energy;
   }
 
-  /// The current (partial) map as arrays of its active part, checked by the public checker.
-  bool verify(std::string& message) const
+  /// The active part of `replay` as a mesh of its own, faces in id order; `local[v]` is
+  /// the id of vertex `v` in it (-1: not active).
+  Tube_mesh active_mesh(const Progressive_mesh_replay& replay, std::vector<int>& local) const
   {
     Tube_mesh active;
-    Cylindrical_map map;
-    map.height = m_height;
-    std::vector<int> local(m_mesh.number_of_vertices(), -1);
+    local.assign(m_mesh.number_of_vertices(), -1);
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
     {
-      if(!m_replay->is_active_face(static_cast<int>(f)))
+      if(!replay.is_active_face(static_cast<int>(f)))
         continue;
-      const Triangle& t = m_replay->face(static_cast<int>(f));
+      const Triangle& t = replay.face(static_cast<int>(f));
       Triangle lt;
       for(int i = 0; i < 3; ++i)
       {
@@ -645,15 +696,43 @@ private:
           local[t[i]] = active.number_of_vertices();
           active.points.push_back(m_mesh.points[t[i]]);
           active.boundary.push_back(m_mesh.boundary[t[i]]);
-          map.u.push_back(m_u[t[i]]);
-          map.v.push_back(m_v[t[i]]);
         }
         lt[i] = local[t[i]];
       }
       active.faces.push_back(lt);
-      for(int i = 0; i < 3; ++i)
-        map.turns.push_back(m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i]);
     }
+    return active;
+  }
+
+  /// The conformal modulus of the level with `start_height_vertices` vertices.
+  double coarse_conformal_height() const
+  {
+    Progressive_mesh_replay level(m_pm);
+    while(!level.done() && level.number_of_active_vertices() < m_options.start_height_vertices)
+      level.apply_next_split();
+    std::vector<int> local;
+    return conformal_height(active_mesh(level, local));
+  }
+
+  /// The current (partial) map as arrays of its active part, checked by the public checker.
+  bool verify(std::string& message) const
+  {
+    std::vector<int> local;
+    const Tube_mesh active = active_mesh(*m_replay, local);
+    Cylindrical_map map;
+    map.height = m_height;
+    map.u.resize(active.number_of_vertices());
+    map.v.resize(active.number_of_vertices());
+    for(int v = 0; v < m_mesh.number_of_vertices(); ++v)
+      if(local[v] >= 0)
+      {
+        map.u[local[v]] = m_u[v];
+        map.v[local[v]] = m_v[v];
+      }
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+      if(m_replay->is_active_face(static_cast<int>(f)))
+        for(int i = 0; i < 3; ++i)
+          map.turns.push_back(m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i]);
     const Cylindrical_map_check check = check_map(active, map, corner_opposites(active));
     if(!check.valid)
       message = check.message;
@@ -684,7 +763,7 @@ private:
   const Tube_mesh& m_mesh;
   Progressive_options m_options;
   Progressive_statistics m_statistics;
-  double m_height = 1, m_area = 1, m_scale = 1, m_last_decrease = 0;
+  double m_height = 1, m_area = 1, m_scale = 1;
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
@@ -692,7 +771,10 @@ private:
   Vertex_star m_star, m_star_after_split;
   Lifted_ring m_ring;
   Star_kernel m_kernel;
-  Local_optimizer m_optimizer;
+  Parallel_loop m_loop;
+  std::vector<Vertex_workspace> m_workspaces; // one per thread of m_loop
+  Star_table m_stars;                         // of the pass under way
+  std::vector<double> m_decrease;             // per vertex, of the pass under way
 };
 
 } // namespace Cylindrical

@@ -1,0 +1,78 @@
+// A loop over indices on a fixed number of threads: TBB's, in an arena of its own (so a
+// caller's thread count holds whatever else the process runs), when the package is
+// built with TBB (CGAL's convention: CGAL_LINKED_WITH_TBB); a plain loop otherwise. The
+// body gets the index and a slot in [0, slots()) that no other iteration running at the
+// same time has, for scratch memory per thread.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
+
+#include <cstddef>
+#include <memory>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace internal {
+namespace Cylindrical {
+
+class Parallel_loop
+{
+public:
+  /// `threads` threads at most; 0: as many as TBB gives the process (all the cores).
+  explicit Parallel_loop(int threads = 0)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(threads != 1)
+    {
+      m_arena.reset(threads > 0 ? new tbb::task_arena(threads) : new tbb::task_arena());
+      m_arena->initialize();
+      m_slots = m_arena->max_concurrency();
+    }
+#else
+    (void)threads;
+#endif
+  }
+
+  /// how many threads run the loops, at most
+  int slots() const { return m_slots; }
+
+  /// `body(i, slot)` for every `i` in `[0, n)`; on one thread when `n < grain`.
+  template <class Body>
+  void run(std::size_t n, const Body& body, std::size_t grain = 256) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_arena && n >= grain)
+    {
+      m_arena->execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain / 4),
+                          [&](const tbb::blocked_range<std::size_t>& range) {
+                            const int slot = tbb::this_task_arena::current_thread_index();
+                            for(std::size_t i = range.begin(); i != range.end(); ++i)
+                              body(i, slot);
+                          });
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i)
+      body(i, 0);
+  }
+
+private:
+  int m_slots = 1;
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::task_arena> m_arena;
+#endif
+};
+
+} // namespace Cylindrical
+} // namespace internal
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H

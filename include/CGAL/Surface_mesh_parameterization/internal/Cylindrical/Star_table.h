@@ -1,0 +1,120 @@
+// The ordered 1-rings of all active vertices of a replayed progressive mesh in flat
+// arrays, and a colouring of the vertices in which no two neighbours share a colour:
+// the vertices of one colour can be optimized at the same time, each one's ring being
+// made of vertices of other colours only, and the result does not depend on how many
+// threads do it (the colouring is greedy in vertex order, so it is always the same).
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_STAR_TABLE_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_STAR_TABLE_H
+
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace internal {
+namespace Cylindrical {
+
+/// A range of ints in an array, read like the vectors of `Vertex_star`.
+struct Int_range
+{
+  const int* first = nullptr;
+  const int* last = nullptr;
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+  std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  bool empty() const { return first == last; }
+  int operator[](std::size_t i) const { return first[i]; }
+  int back() const { return last[-1]; }
+};
+
+/// A `Vertex_star` stored in a `Star_table`.
+struct Star_view
+{
+  Int_range neighbors;
+  Int_range faces;
+  bool closed = false;
+};
+
+class Star_table
+{
+public:
+  /// The stars of the active vertices of `replay` (inactive vertices get empty stars),
+  /// and their colour classes, each in increasing vertex order.
+  void build(const Progressive_mesh_replay& replay, int number_of_vertices)
+  {
+    m_first_neighbor.assign(1, 0);
+    m_first_face.assign(1, 0);
+    m_neighbors.clear();
+    m_faces.clear();
+    m_closed.assign(number_of_vertices, 0);
+    for(int v = 0; v < number_of_vertices; ++v)
+    {
+      if(replay.is_active_vertex(v))
+      {
+        replay.ordered_star(v, m_scratch);
+        m_neighbors.insert(m_neighbors.end(), m_scratch.neighbors.begin(), m_scratch.neighbors.end());
+        m_faces.insert(m_faces.end(), m_scratch.faces.begin(), m_scratch.faces.end());
+        m_closed[v] = m_scratch.closed;
+      }
+      m_first_neighbor.push_back(static_cast<int>(m_neighbors.size()));
+      m_first_face.push_back(static_cast<int>(m_faces.size()));
+    }
+    colour(number_of_vertices);
+  }
+
+  Star_view star(int v) const
+  {
+    Star_view s;
+    s.neighbors = {m_neighbors.data() + m_first_neighbor[v], m_neighbors.data() + m_first_neighbor[v + 1]};
+    s.faces = {m_faces.data() + m_first_face[v], m_faces.data() + m_first_face[v + 1]};
+    s.closed = m_closed[v] != 0;
+    return s;
+  }
+
+  /// The vertices with a star, by colour: no two vertices of a class are neighbours.
+  const std::vector<std::vector<int>>& colour_classes() const { return m_classes; }
+
+private:
+  // Greedy: each vertex in turn takes the smallest colour none of its coloured
+  // neighbours has (at most its degree + 1 colours; 6 to 8 on ordinary meshes).
+  void colour(int number_of_vertices)
+  {
+    std::vector<int> colour_of(number_of_vertices, -1);
+    std::vector<int> taken_by; // taken_by[c] == v: colour c is taken around v
+    m_classes.clear();
+    for(int v = 0; v < number_of_vertices; ++v)
+    {
+      const Star_view s = star(v);
+      if(s.faces.empty())
+        continue;
+      for(int n : s.neighbors)
+        if(colour_of[n] >= 0)
+        {
+          if(static_cast<std::size_t>(colour_of[n]) >= taken_by.size())
+            taken_by.resize(colour_of[n] + 1, -1);
+          taken_by[colour_of[n]] = v;
+        }
+      int c = 0;
+      while(static_cast<std::size_t>(c) < taken_by.size() && taken_by[c] == v)
+        ++c;
+      colour_of[v] = c;
+      if(static_cast<std::size_t>(c) >= m_classes.size())
+        m_classes.resize(c + 1);
+      m_classes[c].push_back(v);
+    }
+  }
+
+  std::vector<int> m_first_neighbor, m_first_face, m_neighbors, m_faces;
+  std::vector<char> m_closed;
+  std::vector<std::vector<int>> m_classes;
+  Vertex_star m_scratch;
+};
+
+} // namespace Cylindrical
+} // namespace internal
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_STAR_TABLE_H
