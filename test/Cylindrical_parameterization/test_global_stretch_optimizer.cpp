@@ -311,6 +311,38 @@ TEST(GlobalStretchOptimizer, EveryIterateIsValidAndLower)
     }
 }
 
+// Steps that solve with an older factor: fewer factorizations than steps, energies
+// strictly decreasing, a valid map, and the energy no higher than that of as many
+// factorizations with a new factor each step.
+TEST(GlobalStretchOptimizer, StepsWithAnOlderFactorDescendOnFewerFactorizations)
+{
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const double height = 3.0; // too short for the knot: a strongly distorted start
+  const State start = harmonic_state(mesh, height);
+  auto run = [&](int steps_per_factorization, int iterations, State& s) {
+    cyl::Global_optimizer_options options;
+    options.max_iterations = iterations;
+    options.relative_tolerance = 0; // every step allowed
+    options.steps_per_factorization = steps_per_factorization;
+    s = start;
+    return cyl::minimize_symmetric_stretch(mesh, mesh.faces, all_faces(mesh), scale_of(mesh, height), s.u, s.v,
+                                           s.offsets, options);
+  };
+  State fresh, reused;
+  const cyl::Global_optimizer_result every_step = run(1, 6, fresh);
+  const cyl::Global_optimizer_result every_fourth = run(4, 24, reused);
+  ASSERT_FALSE(every_fourth.invalid_start);
+  EXPECT_GT(every_fourth.iterations, every_step.iterations);
+  EXPECT_LT(every_fourth.factorizations, every_fourth.iterations);
+  for(std::size_t i = 1; i < every_fourth.energies.size(); ++i)
+    EXPECT_LT(every_fourth.energies[i], every_fourth.energies[i - 1]) << "step " << i;
+  expect_valid(mesh, reused, height, "steps per factorization 4");
+  expect_same_boundary_rows(mesh, start, reused);
+  EXPECT_LE(every_fourth.factorizations, every_step.factorizations + 1);
+  EXPECT_LT(every_fourth.energy_after, every_step.energy_after);
+}
+
 TEST(GlobalStretchOptimizer, InvalidStartMovesNothing)
 {
   const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Bent, 12, 10);

@@ -66,6 +66,10 @@ struct Global_optimizer_options
   double armijo = 1e-4;             ///< sufficient decrease of the line search
   double flip_fraction = 0.9;       ///< first trial at this fraction of the first fold along the direction
   int max_backtracking = 40;        ///< step halvings at most in one line search
+  /// Newton steps per factorization: the steps between two factorizations solve with the
+  /// last factor (a positive definite matrix: still a descent direction). A step with an
+  /// old factor that the line search rejects is retried with a new one.
+  int steps_per_factorization = 1;
 };
 
 /// What `minimize_symmetric_stretch()` did.
@@ -369,11 +373,15 @@ private:
     result.seconds_analyze = seconds_since(t0);
 
     save_state();
+    int factor_age = -1; // steps since the factor was computed; -1: no factor of this matrix kind
+    Global_step_matrix factor_kind = m_matrix_kind;
     while(result.iterations < m_options.max_iterations)
     {
-      // Newton direction, regularized until the factorization succeeds.
+      // Newton direction, regularized until the factorization succeeds; or the last factor.
       t0 = Clock::now();
-      bool factorized = false;
+      const bool old_factor = factor_age >= 0 && factor_age < m_options.steps_per_factorization - 1 &&
+                              factor_kind == m_matrix_kind;
+      bool factorized = old_factor;
       for(int attempt = 0; attempt < 6 && !factorized; ++attempt)
       {
         set_regularization(attempt == 0 ? 1e-12 : std::pow(1e3, attempt) * 1e-12);
@@ -383,12 +391,19 @@ private:
       result.seconds_factorize += seconds_since(t0);
       if(!factorized)
         break;
+      factor_age = old_factor ? factor_age + 1 : 0;
+      factor_kind = m_matrix_kind;
       t0 = Clock::now();
       const bool solved = m_solver->solve(-m_gradient, m_direction);
       result.seconds_solve += seconds_since(t0);
       if(!solved)
         break;
       const double slope = m_gradient.dot(m_direction);
+      if(!(slope < 0) && old_factor)
+      {
+        factor_age = -1;
+        continue;
+      }
       if(!(slope < 0))
       {
         result.converged = true;
@@ -425,6 +440,11 @@ private:
         }
       }
       result.seconds_line_search += seconds_since(t0);
+      if(!accepted && old_factor)
+      {
+        factor_age = -1; // try again with a factor of the current matrix
+        continue;
+      }
       if(!accepted)
       {
         // at the noise level of the energy near the minimum no step passes Armijo

@@ -51,8 +51,13 @@ struct Progressive_options
   /// else on the level where the splits pass the limit. Sweeps alone stall on long tubes
   /// (the smooth, long-range error), and that error is settled on a coarse level already;
   /// on large meshes a Newton step costs more than all the rest (1M faces: 12 s, 1.6 GB).
-  int max_global_iterations = 30;
+  int max_global_iterations = 48;
   int global_vertex_limit = 8000;
+  /// Newton steps per factorization of the global optimizer: its steps converge only
+  /// linearly on real scans, and 48 steps on 12 factorizations end as low as 30 on 30
+  /// (within 0.02 % of the stretch on every tube of benchmark/compare_tool_builds.sh)
+  /// at a third less time
+  int global_steps_per_factorization = 4;
   /// Find the height too (Optimal_height.h): the height the caller sets is only the
   /// start; before every global pass, between rounds of the global optimizer and before
   /// every final sweep, h becomes the exact minimizer of the stretch of the current map.
@@ -462,6 +467,7 @@ private:
         faces.push_back(f);
     Global_optimizer_options options;
     options.max_iterations = m_options.max_global_iterations;
+    options.steps_per_factorization = m_options.global_steps_per_factorization;
     const Global_optimizer_result r =
       minimize_symmetric_stretch(m_mesh, m_replay->faces(), faces, m_scale, m_u, m_v, m_offset, options);
     m_statistics.global_vertices = m_replay->number_of_active_vertices();
