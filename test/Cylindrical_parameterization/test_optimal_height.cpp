@@ -281,8 +281,8 @@ TEST(OptimalHeight, LinearMapKeepsItsConformalHeight)
   const Mapped automatic = map_checked<Linear>(mesh, SMP::parameters::automatic_cylinder_height(true), "linear auto");
   const Mapped optimal = map_checked<Linear>(mesh, SMP::parameters::optimal_cylinder_height(true), "linear optimal");
   EXPECT_EQ(optimal.mode, SMP::Cylinder_height_mode::Optimal);
-  // The conformal height is solved by conjugate gradients with a time-based budget and a
-  // direct fallback: two runs agree to the solver's tolerance, not bit for bit.
+  // The conformal height is solved by conjugate gradients with an iteration budget and a
+  // direct fallback: the two agree to the solver's tolerance, not bit for bit.
   EXPECT_NEAR(optimal.height, automatic.height, 1e-10 * automatic.height);
   EXPECT_NEAR(optimal.stretch, automatic.stretch, 1e-9 * automatic.stretch);
 }

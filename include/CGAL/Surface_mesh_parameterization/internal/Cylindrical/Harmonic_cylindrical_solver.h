@@ -16,7 +16,6 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -435,35 +434,32 @@ Error_code harmonic_cylindrical_map(const Tube_mesh& mesh, const std::vector<int
   // v: Dirichlet on both boundaries.
   const Laplacian_system interior = assemble_laplacian(mesh, w, interior_vertices(mesh));
   end_phase("assemble");
-  const auto seconds_since = [](std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  auto start = std::chrono::steady_clock::now();
   Sparse_cholesky interior_solver(Sparse_cholesky::method_for(interior.matrix.rows()));
   if(interior.matrix.rows() > 0 && !interior_solver.factorize(interior.matrix))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-  const double factorize_seconds = seconds_since(start);
   end_phase("factorize");
 
   // v / h: 0 on the first boundary, 1 on the second; scaled once the height is known.
-  start = std::chrono::steady_clock::now();
   map.v.assign(nv, 0.0);
   for(int i = 0; i < nv; ++i)
     if(mesh.boundary[i] == SECOND_BOUNDARY)
       map.v[i] = 1.0;
   if(interior.matrix.rows() > 0 && !solve_free(mesh, interior, interior_solver, w, map.v, nullptr))
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-  const double solve_seconds = seconds_since(start);
   if(height <= 0)
   {
     // Conjugate gradients preconditioned with this factor, given as many iterations
-    // (each about one solve) as a factorization of its own would take: at worst the
-    // automatic height costs twice what it costs alone, usually a fraction of it.
-    const int budget = static_cast<int>((std::min)(1000.0, factorize_seconds / (std::max)(solve_seconds, 1e-9)));
+    // (each about one solve) as a factorization of its own takes flops per solve, at
+    // least 100 (a dozen on the generated tubes, 40 to 70 on CGAL's scans), at most
+    // 1000: about the cost of the factorization at worst, usually a fraction of it. A
+    // budget of measured seconds made the fallback, and so the last bits of the height,
+    // depend on the load of the machine.
+    const double per_solve = interior.matrix.rows() > 0 ? interior_solver.factorization_per_solve() : 0.0;
+    const int budget = static_cast<int>((std::min)(1000.0, (std::max)(100.0, per_solve)));
     height = conformal_height(mesh, interior.matrix.rows() > 0 ? &interior_solver : nullptr, budget);
     if(!(height > 0) || !std::isfinite(height))
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    end_phase("height"); // with the v solve above, which the budget needed first
+    end_phase("height"); // with the v solve above
   }
   map.height = height;
   for(int i = 0; i < nv; ++i) // the maximum principle holds up to rounding

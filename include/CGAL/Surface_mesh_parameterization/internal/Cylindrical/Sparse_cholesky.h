@@ -8,6 +8,8 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+
+#include <algorithm>
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
@@ -86,6 +88,24 @@ public:
     return m_solver.info() == Eigen::Success && x.allFinite();
   }
 
+  /// The flops of the last factorization over those of one solve with its factor (4 per
+  /// nonzero of the factor), from the structure of the factor alone: the same on every
+  /// run, unlike a ratio of measured times.
+  double factorization_per_solve() const
+  {
+#ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
+    if(m_method != Simplicial)
+    {
+      const cholmod_common& c = const_cast<Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower>&>(m_solver).cholmod();
+      return c.fl / (std::max)(1.0, 4 * c.lnz);
+    }
+    return structure_ratio(m_simplicial.matrixL().nestedExpression());
+#else
+    return m_method == Simplicial ? structure_ratio(m_simplicial.matrixL().nestedExpression())
+                                  : structure_ratio(m_solver.matrixL().nestedExpression());
+#endif
+  }
+
   static const char* name()
   {
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
@@ -96,6 +116,19 @@ public:
   }
 
 private:
+  // sum of the squared column counts of the factor `l` (its flops) over 4 nnz(l)
+  static double structure_ratio(const Matrix& l)
+  {
+    double flops = 0, nonzeros = 0;
+    for(Eigen::Index j = 0; j < l.outerSize(); ++j)
+    {
+      const double c = static_cast<double>(l.outerIndexPtr()[j + 1] - l.outerIndexPtr()[j]);
+      flops += c * c;
+      nonzeros += c;
+    }
+    return flops / (std::max)(1.0, 4 * nonzeros);
+  }
+
   Method m_method;
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_solver;
