@@ -269,8 +269,15 @@ TEST(OptimalHeight, StartFromACoarseLevelNeedsNoSolveOnTheInputAndFindsTheSameHe
   map.height = CI::conformal_height(view.mesh());
   std::string message;
   ASSERT_EQ(from_input.run(map, message, [](const char*) {}), SMP::OK) << message;
-  EXPECT_NE(from_input.statistics().heights.front(), optimal.report().height);
   EXPECT_NEAR(optimal.report().height, map.height, 5e-3 * map.height); // the rounds stop within 1e-3 of the fixed point
+
+  // the public run is the method from a height of 0: its start is the coarse level's, not the input's
+  CI::Progressive_parameterization from_coarse(view.mesh(), options);
+  CI::Cylindrical_map coarse_map;
+  coarse_map.height = 0;
+  ASSERT_EQ(from_coarse.run(coarse_map, message, [](const char*) {}), SMP::OK) << message;
+  EXPECT_NE(from_coarse.statistics().heights.front(), from_input.statistics().heights.front());
+  EXPECT_EQ(coarse_map.height, optimal.report().height);
 }
 
 TEST(OptimalHeight, LinearMapKeepsItsConformalHeight)
