@@ -98,26 +98,26 @@ int main(int argc, char** argv)
     for(int r = 0; r < repeat; ++r)
       for(const char* method : {"harmonic", "progressive"})
         for(const std::string& tool : {std::string(CYLINDRICAL_TOOL_PATH), baseline_tool})
-      {
-        if(tool.empty())
-          continue;
-        const std::string row = std::string(method) + (tool == baseline_tool ? " (base)" : "");
-        std::vector<std::string> args = {input, "--method", method, "--height", height, "-o", input + "_cyl.obj"};
-        if(!threads.empty())
-          args.insert(args.end(), {"--threads", threads});
-        const Tool_run run = run_tool(tool, args, input + method);
-        if(!run.ok)
         {
-          std::printf("%-18s %8zu FAILED: %s\n", row.c_str(), num_faces(mesh), run.error.c_str());
-          continue;
+          if(tool.empty())
+            continue;
+          const std::string row = std::string(method) + (tool == baseline_tool ? " (base)" : "");
+          std::vector<std::string> args = {input, "--method", method, "--height", height, "-o", input + "_cyl.obj"};
+          if(!threads.empty())
+            args.insert(args.end(), {"--threads", threads});
+          const Tool_run run = run_tool(tool, args, input + method);
+          if(!run.ok)
+          {
+            std::printf("%-18s %8zu FAILED: %s\n", row.c_str(), num_faces(mesh), run.error.c_str());
+            continue;
+          }
+          const double solve = run.phase("assemble") + run.phase("factorize") + run.phase("solve");
+          std::printf("%-18s %8zu %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.1f %8.5f %8.5f\n", row.c_str(),
+                      num_faces(mesh), run.phase("read_and_check"), run.phase("height"), run.phase("progressive_mesh"),
+                      run.phase("splits"), run.phase("final_passes"), solve, run.phase("write"),
+                      run.wall_seconds, run.peak_megabytes, run.number("symmetric_stretch"), run.number("l2_stretch"));
+          std::fflush(stdout);
         }
-        const double solve = run.phase("assemble") + run.phase("factorize") + run.phase("solve");
-        std::printf("%-18s %8zu %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.1f %8.5f %8.5f\n", row.c_str(),
-                    num_faces(mesh), run.phase("read_and_check"), run.phase("height"), run.phase("progressive_mesh"),
-                    run.phase("splits"), run.phase("final_passes"), solve, run.phase("write"),
-                    run.wall_seconds, run.peak_megabytes, run.number("symmetric_stretch"), run.number("l2_stretch"));
-        std::fflush(stdout);
-      }
     if(!keep_input)
       std::remove(input.c_str());
     std::remove((input + "_cyl.obj").c_str());
