@@ -1,8 +1,11 @@
-// How many threads the dense kernels under CHOLMOD may use. Debian's BLAS is OpenBLAS,
-// whose threads spin while they wait for work: on a machine whose cores are busy they
-// wait on each other, and here a 500k-unknown factorization took 28.7 s on two threads
-// against 4.8 s on one (load 3 on 2 cores). The tool gives BLAS and OpenMP the cores
-// that are idle when it starts, at least one, unless the user says how many.
+// How many threads the dense kernels under CHOLMOD may use. The project installs the
+// serial OpenBLAS (cmake/install_dependencies.sh), for which this is moot; a threaded
+// BLAS found instead (Debian's libopenblas0-pthread or -openmp) spins its threads while
+// they wait for work: on a machine whose cores are busy they wait on each other, and here
+// a 500k-unknown factorization took 28.7 s on two threads against 4.8 s on one (load 3 on
+// 2 cores). The tool gives BLAS and OpenMP the cores that are idle when it starts, at
+// least one, unless the user says how many. (A threaded BLAS also changes the last bits
+// of the map with the thread count.)
 #ifndef CYLINDRICAL_PARAMETERIZATION_SOLVER_THREADS_H
 #define CYLINDRICAL_PARAMETERIZATION_SOLVER_THREADS_H
 
