@@ -157,21 +157,30 @@ TEST(CylindricalParameterizer, SameInputSameOutput)
 // classes to be split between threads).
 TEST(CylindricalParameterizer, SameMapForAnyNumberOfThreads)
 {
-  Mesh one;
-  SMP::make_tube(SMP::Tube_shape::Bent, 20000, one);
-  const Mapped reference = map_tube(one, SMP::parameters::number_of_threads(1).optimal_cylinder_height(true));
-  expect_valid(one, reference, "one thread");
-  for(int threads : {2, 3, 0})
+  // at the optimal height, and at the conformal one, which is solved on a second thread
+  // while the progressive mesh is built when there is one
+  for(bool optimal : {true, false})
   {
-    Mesh mesh;
-    SMP::make_tube(SMP::Tube_shape::Bent, 20000, mesh);
-    const Mapped m = map_tube(mesh, SMP::parameters::number_of_threads(threads).optimal_cylinder_height(true));
-    ASSERT_EQ(m.code, SMP::OK) << threads << " threads: " << m.message;
-    EXPECT_EQ(m.height, reference.height) << threads << " threads";
-    for(auto v : vertices(mesh))
-      ASSERT_EQ(m.uv[v], reference.uv[v]) << threads << " threads, vertex " << v;
-    for(auto h : halfedges(mesh))
-      ASSERT_EQ(m.turns[h], reference.turns[h]) << threads << " threads, halfedge " << h;
+    const auto np = [optimal](int threads) {
+      return SMP::parameters::number_of_threads(threads).optimal_cylinder_height(optimal).automatic_cylinder_height(!optimal);
+    };
+    const std::string height = optimal ? "optimal height, " : "conformal height, ";
+    Mesh one;
+    SMP::make_tube(SMP::Tube_shape::Bent, 20000, one);
+    const Mapped reference = map_tube(one, np(1));
+    expect_valid(one, reference, height + "one thread");
+    for(int threads : {2, 3, 0})
+    {
+      Mesh mesh;
+      SMP::make_tube(SMP::Tube_shape::Bent, 20000, mesh);
+      const Mapped m = map_tube(mesh, np(threads));
+      ASSERT_EQ(m.code, SMP::OK) << height << threads << " threads: " << m.message;
+      EXPECT_EQ(m.height, reference.height) << height << threads << " threads";
+      for(auto v : vertices(mesh))
+        ASSERT_EQ(m.uv[v], reference.uv[v]) << height << threads << " threads, vertex " << v;
+      for(auto h : halfedges(mesh))
+        ASSERT_EQ(m.turns[h], reference.turns[h]) << height << threads << " threads, halfedge " << h;
+    }
   }
 }
 

@@ -1,8 +1,10 @@
 // Tests of the global optimizer of the symmetric stretch (Global_stretch_optimizer.h):
 // exact derivatives of the face energy, the first fold along a direction, every iterate
 // a valid map with a lower energy and bit-exact boundary rows, the isometry of the
-// straight cylinder, the coarse-level call inside the progressive method, and the
-// progressive result below the linear map's stretch on every generated tube.
+// straight cylinder, the coarse-level calls inside the progressive method (its cascade of
+// levels), the final sweeps that revisit only where they gained, the conformal height
+// solved beside the progressive mesh, and the progressive result below the linear map's
+// stretch on every generated tube.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
@@ -384,6 +386,103 @@ TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
   EXPECT_TRUE(check.valid) << check.message;
   const double linear = mean_stretch(mesh, harmonic_state(mesh, height), height);
   EXPECT_LT(cyl::measure_distortion(mesh, map).symmetric_stretch, linear);
+}
+
+TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceSettled)
+{
+  // With a limit of 300 vertices the cascade's levels start past 75, 150 and 300
+  // vertices; a level that converged before its last step hands over to the finest.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const double height = cyl::conformal_height(mesh);
+  for(const std::vector<int>& steps : {std::vector<int>{48, 16, 8}, std::vector<int>{2, 2, 2}, std::vector<int>{48}})
+  {
+    cyl::Progressive_options options;
+    options.global_vertex_limit = 300;
+    options.global_level_steps = steps;
+    cyl::Progressive_parameterization method(mesh, options);
+    cyl::Cylindrical_map map;
+    map.height = height;
+    std::string message;
+    ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
+    const cyl::Progressive_statistics& stats = method.statistics();
+    const std::vector<int> thresholds = steps.size() == 1 ? std::vector<int>{300} : std::vector<int>{75, 150, 300};
+    ASSERT_FALSE(stats.cascade_vertices.empty());
+    ASSERT_EQ(stats.cascade_vertices.size(), stats.cascade_converged.size());
+    EXPECT_EQ(stats.cascade_vertices.front(), thresholds.front() + 1) << steps.size() << " levels";
+    EXPECT_EQ(stats.cascade_vertices.back(), thresholds.back() + 1) << steps.size() << " levels";
+    for(std::size_t k = 0; k + 1 < stats.cascade_vertices.size(); ++k)
+    {
+      const int next = stats.cascade_converged[k] ? thresholds.back() : thresholds[k + 1];
+      EXPECT_EQ(stats.cascade_vertices[k + 1], next + 1) << "after level " << k;
+    }
+    if(steps == std::vector<int>{2, 2, 2}) // two steps cannot settle the first level: all three run
+      EXPECT_EQ(stats.cascade_vertices.size(), 3u);
+    const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
+    EXPECT_TRUE(check.valid) << check.message;
+  }
+}
+
+TEST(GlobalStretchOptimizer, FinalSweepsRevisitOnlyWhereTheLastOneGained)
+{
+  // 10k vertices: past the cascade's last level, so the final sweeps run (four of them,
+  // with no tolerance); the first visits every vertex, the later ones a part, and the
+  // map stays valid.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Bent, 20000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Bent, resolution.first, resolution.second);
+  cyl::Progressive_options options;
+  options.final_tolerance = 0;
+  options.max_final_sweeps = 4;
+  cyl::Progressive_parameterization method(mesh, options);
+  cyl::Cylindrical_map map;
+  map.height = cyl::conformal_height(mesh);
+  std::string message;
+  ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
+  const cyl::Progressive_statistics& stats = method.statistics();
+  ASSERT_EQ(stats.final_sweeps, 4);
+  ASSERT_EQ(stats.final_sweep_visits.size(), static_cast<std::size_t>(stats.final_sweeps));
+  EXPECT_EQ(stats.final_sweep_visits.front(), static_cast<std::size_t>(mesh.number_of_vertices()));
+  for(std::size_t k = 1; k < stats.final_sweep_visits.size(); ++k)
+    EXPECT_LT(stats.final_sweep_visits[k], stats.final_sweep_visits.front()) << "sweep " << k;
+  const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
+  EXPECT_TRUE(check.valid) << check.message;
+}
+
+TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheInputsModulus)
+{
+  // The input's conformal modulus, solved while the progressive mesh is built (on a
+  // second thread when there is one), is the same number as solved alone, and so is
+  // the map; on one thread it is a phase of its own.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Spring, 3000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Spring, resolution.first, resolution.second);
+  const double modulus = cyl::conformal_height(mesh);
+  std::vector<cyl::Cylindrical_map> maps;
+  for(int threads : {1, 2})
+  {
+    cyl::Progressive_options options;
+    options.conformal_height = true;
+    options.threads = threads;
+    cyl::Progressive_parameterization method(mesh, options);
+    cyl::Cylindrical_map map;
+    map.height = 0;
+    std::vector<std::string> phases;
+    std::string message;
+    ASSERT_EQ(method.run(map, message, [&phases](const char* phase) { phases.push_back(phase); }), SMP::OK)
+      << message;
+    EXPECT_EQ(method.statistics().heights.front(), modulus) << threads << " threads";
+    EXPECT_EQ(map.height, modulus) << threads << " threads";
+    ASSERT_GE(phases.size(), 2u);
+    if(threads == 1)
+      EXPECT_EQ(phases[0] + " " + phases[1], "height progressive_mesh");
+#ifdef CGAL_LINKED_WITH_TBB
+    else
+      EXPECT_EQ(phases[0] + " " + phases[1], "progressive_mesh splits");
+#endif
+    maps.push_back(map);
+  }
+  EXPECT_EQ(maps[0].u, maps[1].u);
+  EXPECT_EQ(maps[0].v, maps[1].v);
+  EXPECT_EQ(maps[0].turns, maps[1].turns);
 }
 
 namespace {

@@ -241,8 +241,9 @@ TEST(OptimalHeight, NamedParameterReportsTheHeightFound)
 }
 
 // The optimal height starts from the conformal modulus of a coarse level: the run has no
-// solve of its own on the input (no "height" phase, which the conformal height has), and
-// lands on the height a start from the input's conformal modulus finds.
+// solve of its own on the input (no "height" phase, which the conformal height has on one
+// thread; on two it is solved while the progressive mesh is built), and lands on the
+// height a start from the input's conformal modulus finds.
 TEST(OptimalHeight, StartFromACoarseLevelNeedsNoSolveOnTheInputAndFindsTheSameHeight)
 {
   Mesh mesh;
@@ -256,7 +257,7 @@ TEST(OptimalHeight, StartFromACoarseLevelNeedsNoSolveOnTheInputAndFindsTheSameHe
   Progressive optimal(turns, SMP::parameters::optimal_cylinder_height(true));
   ASSERT_EQ(optimal.parameterize(mesh, SMP::first_boundary_halfedge(mesh), uv), SMP::OK) << optimal.report().message;
   EXPECT_FALSE(has_height_phase(optimal.report()));
-  Progressive automatic(turns, SMP::parameters::automatic_cylinder_height(true));
+  Progressive automatic(turns, SMP::parameters::automatic_cylinder_height(true).number_of_threads(1));
   ASSERT_EQ(automatic.parameterize(mesh, SMP::first_boundary_halfedge(mesh), uv), SMP::OK);
   EXPECT_TRUE(has_height_phase(automatic.report()));
 

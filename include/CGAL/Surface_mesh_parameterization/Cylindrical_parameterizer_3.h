@@ -112,9 +112,10 @@ public:
   }
 
 private:
-  // The optimal height starts from the conformal modulus of a coarse level, which the
-  // method computes itself; the conformal height is the driver's.
-  static bool finds_height(const internal::Cylindrical::Height_choice& h) { return h.method_finds_height(); }
+  // The method computes both heights itself: the optimal height starts from the conformal
+  // modulus of a coarse level, and the input's conformal modulus is solved while the
+  // progressive mesh is built.
+  static bool finds_height(const internal::Cylindrical::Height_choice& h) { return h.conformal_start(); }
 
   Error_code compute(const internal::Cylindrical::Tube_mesh& tube, const std::vector<int>&,
                      internal::Cylindrical::Cylindrical_map& map, Cylindrical_parameterization_report& report,
@@ -132,6 +133,7 @@ private:
     }
     internal::Cylindrical::Progressive_options options = m_options;
     options.optimize_height = this->height_choice().method_finds_height();
+    options.conformal_height = this->height_choice().conformal_start() && !options.optimize_height;
     internal::Cylindrical::Progressive_parameterization method(tube, options);
     return method.run(map, report.message, [&timer](const char* phase) { timer.end_phase(phase); });
   }

@@ -2,7 +2,8 @@
 // caller's thread count holds whatever else the process runs), when the package is
 // built with TBB (CGAL's convention: CGAL_LINKED_WITH_TBB); a plain loop otherwise. The
 // body gets the index and a slot in [0, slots()) that no other iteration running at the
-// same time has, for scratch memory per thread.
+// same time has, for scratch memory per thread. Two independent jobs can also run side
+// by side.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 
@@ -12,6 +13,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -61,6 +63,22 @@ public:
 #endif
     for(std::size_t i = 0; i < n; ++i)
       body(i, 0);
+  }
+
+  /// `first()` and `second()`, at the same time when there are two threads or more (an
+  /// exception of either is rethrown here), else one after the other.
+  template <class First, class Second>
+  void run_side_by_side(const First& first, const Second& second) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_arena && m_slots > 1)
+    {
+      m_arena->execute([&] { tbb::parallel_invoke(first, second); });
+      return;
+    }
+#endif
+    first();
+    second();
   }
 
 private:

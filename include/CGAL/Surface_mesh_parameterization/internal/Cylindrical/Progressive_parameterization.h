@@ -45,14 +45,23 @@ struct Progressive_options
   /// final sweeps stop when one improves the energy by less than this fraction (a sweep
   /// by colours gains a little less than a sweep in vertex order, whose tolerance was 1e-4)
   double final_tolerance = 3e-5;
-  /// Newton steps at most of the global optimizer (Global_stretch_optimizer.h); 0: none.
-  /// It runs once, on the finest level of at most `global_vertex_limit` vertices: on the
-  /// final mesh, followed by one sweep instead of the final sweeps, if it is that small;
-  /// else on the level where the splits pass the limit. Sweeps alone stall on long tubes
-  /// (the smooth, long-range error), and that error is settled on a coarse level already;
-  /// on large meshes a Newton step costs more than all the rest (1M faces: 12 s, 1.6 GB).
+  /// Newton steps at most of the global optimizer (Global_stretch_optimizer.h) in each of
+  /// its runs; 0: none. Sweeps alone stall on long tubes (the smooth, long-range error),
+  /// and that error is settled on coarse levels already; on large meshes a Newton step
+  /// costs more than all the rest (1M faces: 12 s, 1.6 GB).
   int max_global_iterations = 48;
+  /// The optimizer runs on a cascade of levels, the last one with `global_vertex_limit`
+  /// vertices and each one before it with half as many: on the first level with more
+  /// vertices than that the splits reach (or on the final mesh, followed by one sweep
+  /// instead of the final sweeps, if it is smaller), with the steps of
+  /// `global_level_steps` (the coarsest level first). Each level starts from the map of
+  /// the one before, whose long-range error is settled already, so the finest level,
+  /// where a step costs most, takes the fewest: 48 steps on 8000 vertices alone cost
+  /// 0.40 s of a 1.0 s run of the 52k-face armadillo; 48, 16 and 8 steps on 2000, 4000
+  /// and 8000, 0.28 s, for a stretch within 0.1 % on every tube of
+  /// benchmark/compare_tool_builds.sh.
   int global_vertex_limit = 8000;
+  std::vector<int> global_level_steps{48, 16, 8};
   /// Newton steps per factorization of the global optimizer: its steps converge only
   /// linearly on real scans, and 48 steps on 12 factorizations end as low as 30 on 30
   /// (within 0.02 % of the stretch on every tube of benchmark/compare_tool_builds.sh)
@@ -62,6 +71,9 @@ struct Progressive_options
   /// start; before every global pass, between rounds of the global optimizer and before
   /// every final sweep, h becomes the exact minimizer of the stretch of the current map.
   bool optimize_height = false;
+  /// the height is the input's conformal modulus (`map.height` is 0), solved while the
+  /// progressive mesh is built, on a second thread if there is one: neither needs the other
+  bool conformal_height = false;
   /// optimize_height with a height of 0 to start from: the start is the conformal modulus
   /// of the level of the progressive mesh with this many vertices (or of the input, if
   /// smaller), not of the input: the rounds on the height move it to the fixed point
@@ -98,6 +110,12 @@ struct Progressive_statistics
   /// rounds of the global optimizer
   std::vector<double> heights;
   int global_rounds = 0;
+  /// the active vertices of each run of the global optimizer's cascade, in order, and
+  /// whether it converged before its last step
+  std::vector<int> cascade_vertices;
+  std::vector<bool> cascade_converged;
+  /// the vertices each final sweep visited
+  std::vector<std::size_t> final_sweep_visits;
 };
 
 class Progressive_parameterization
@@ -119,9 +137,28 @@ public:
     m_v.assign(nv, 0.0);
     m_offset.assign(3 * m_mesh.faces.size(), 0);
 
-    m_pm = build_progressive_mesh(m_mesh);
-    m_statistics.reached_prism = m_pm.reached_prism;
     m_height = map.height;
+    const auto build = [this] { m_pm = build_progressive_mesh(m_mesh); };
+    if(m_options.conformal_height && !(m_height > 0))
+    {
+      const auto solve = [this] { m_height = Cylindrical::conformal_height(m_mesh); };
+      if(m_loop.slots() > 1)
+        m_loop.run_side_by_side(build, solve); // the phase "progressive_mesh" holds both
+      else
+      {
+        solve();
+        end_phase("height");
+        build();
+      }
+      if(!(m_height > 0) || !std::isfinite(m_height))
+      {
+        message = "the conformal modulus could not be computed";
+        return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+      }
+    }
+    else
+      build();
+    m_statistics.reached_prism = m_pm.reached_prism;
     if(!(m_height > 0) && m_options.optimize_height)
       m_height = coarse_conformal_height();
     if(!(m_height > 0) || !std::isfinite(m_height))
@@ -142,7 +179,9 @@ public:
 
     const std::size_t splits = m_pm.splits.size();
     std::size_t vertices_at_last_pass = m_pm.base_vertices.size();
-    bool optimized_globally = false, height_settled = !m_options.optimize_height;
+    bool height_settled = !m_options.optimize_height;
+    const std::size_t levels = m_options.global_level_steps.size();
+    std::size_t level = 0; // of the global optimizer's cascade, the next to run
     for(std::size_t i = 0; i < splits; ++i)
     {
       const Vertex_split& s = m_replay->apply_next_split();
@@ -166,13 +205,14 @@ public:
       }
       if(!height_settled && active > static_cast<std::size_t>(m_options.height_settle_vertices))
       {
-        optimize_globally(m_options.max_height_rounds);
+        optimize_globally(m_options.max_height_rounds, m_options.max_global_iterations);
         height_settled = true;
       }
-      if(!optimized_globally && active > static_cast<std::size_t>(m_options.global_vertex_limit))
+      while(level < levels && active > cascade_level_vertices(level))
       {
-        optimize_globally(m_options.max_fine_height_rounds);
-        optimized_globally = true;
+        const bool converged = optimize_cascade_level(m_options.max_fine_height_rounds, level);
+        // a level that converged before its last step leaves nothing for the ones between
+        level = converged ? std::max(level + 1, levels - 1) : level + 1;
       }
       if(m_options.verify_each_split && !verify(message))
         return ERROR_NO_1_TO_1_MAPPING;
@@ -181,14 +221,14 @@ public:
     }
     end_phase("splits");
 
-    // Final passes: on a small mesh the global optimizer and one sweep; else (the global
-    // optimizer ran on a coarser level) sweeps until one improves the energy by less than
-    // the tolerance.
+    // Final passes: on a mesh smaller than the cascade's last level, the global optimizer
+    // (with the steps of the next level) and one sweep; else sweeps until one improves the
+    // energy by less than the tolerance.
     m_area = active_surface_area();
     int sweeps = m_options.max_final_sweeps;
-    if(!optimized_globally && m_options.max_global_iterations > 0)
+    if(level < levels && m_options.max_global_iterations > 0)
     {
-      optimize_globally(height_settled ? m_options.max_fine_height_rounds : m_options.max_height_rounds);
+      optimize_cascade_level(height_settled ? m_options.max_fine_height_rounds : m_options.max_height_rounds, level);
       sweeps = std::min(sweeps, 1);
     }
     double energy = total_energy();
@@ -199,7 +239,11 @@ public:
       const double height_change = update_height();
       if(height_change > 0)
         energy = total_energy();
-      const double decrease = sweep_stars();
+      // after the first sweep (or a change of the height), only where the last one gained
+      const bool everywhere = sweep == 0 || height_change > m_options.height_tolerance;
+      const double decrease = sweep_stars(everywhere ? nullptr : &m_revisit);
+      mark_vertices_to_revisit();
+      m_statistics.final_sweep_visits.push_back(m_visited);
       ++m_statistics.final_sweeps;
       if(!report_progress(0.9 + 0.1 * double(sweep + 1) / sweeps))
         return cancelled(message);
@@ -344,10 +388,11 @@ private:
     return sweep_stars();
   }
 
-  /// One pass over the vertices of `m_stars`, one colour class after the other, the
-  /// vertices of a class in parallel; returns the energy decrease, summed in vertex
-  /// order so that it too is the same for any number of threads.
-  double sweep_stars()
+  /// One pass over the vertices of `m_stars` (those marked in `visit`, if given), one
+  /// colour class after the other, the vertices of a class in parallel; returns the
+  /// energy decrease, summed in vertex order so that it too is the same for any number
+  /// of threads.
+  double sweep_stars(const std::vector<char>* visit = nullptr)
   {
     m_area = active_surface_area();
     m_scale = surface_scale(m_area, m_height);
@@ -355,12 +400,41 @@ private:
     for(const std::vector<int>& vertices : m_stars.colour_classes())
       m_loop.run(vertices.size(), [&](std::size_t i, int slot) {
         const int vertex = vertices[i];
-        m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_workspaces[slot]);
+        if(visit == nullptr || (*visit)[vertex])
+          m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_workspaces[slot]);
       });
+    m_visited = 0;
+    for(const std::vector<int>& vertices : m_stars.colour_classes())
+      for(int vertex : vertices)
+        m_visited += (visit == nullptr || (*visit)[vertex]) ? 1 : 0;
     double decrease = 0;
     for(double d : m_decrease)
       decrease += d;
     return decrease;
+  }
+
+  /// After a final sweep: the vertices of the next one, those whose decrease, or a
+  /// neighbour's, was above the mean. A tenth of the vertices make 85 to 95 % of the
+  /// decrease of a sweep, and go on to (the stars where the map is worst); the others
+  /// have all but settled. (52k-face armadillo: the final passes 0.24 s to 0.11 s; 832k:
+  /// 3.7 s to 1.6 s, for 0.01 % more stretch.)
+  void mark_vertices_to_revisit()
+  {
+    const int nv = m_mesh.number_of_vertices();
+    double total = 0;
+    int with_star = 0;
+    for(int v = 0; v < nv; ++v)
+      if(!m_stars.star(v).faces.empty())
+        total += m_decrease[v], ++with_star;
+    const double mean = total / std::max(1, with_star);
+    m_revisit.assign(nv, 0);
+    for(int v = 0; v < nv; ++v)
+    {
+      bool gained = m_decrease[v] > mean;
+      for(int n : m_stars.star(v).neighbors)
+        gained = gained || m_decrease[n] > mean;
+      m_revisit[v] = gained;
+    }
   }
 
   /// Newton's method on all active vertices at once (Global_stretch_optimizer.h); with the
@@ -371,19 +445,22 @@ private:
   /// alternation h <- g(h) converges only linearly (on real scans it closes about half
   /// the gap per round), so after the first round each step is a secant step on
   /// log g(h) - log h, clamped to a factor of 4; the last round's map is then
-  /// followed by the exact minimizer, which never raises the stretch.
-  void optimize_globally(int rounds)
+  /// followed by the exact minimizer, which never raises the stretch. Returns whether
+  /// the last round converged (stopped on the tolerance before `steps` steps).
+  bool optimize_globally(int rounds, int steps)
   {
-    if(m_options.max_global_iterations <= 0)
-      return;
+    steps = std::min(steps, m_options.max_global_iterations);
+    if(steps <= 0)
+      return true;
     if(!m_options.optimize_height)
       rounds = 1;
     const Clock::time_point start = Clock::now();
     int iterations = 0;
     double previous_log_h = 0, previous_residual = 0;
+    bool converged = false;
     for(int round = 0; round < rounds; ++round)
     {
-      optimize_globally_at_height();
+      converged = optimize_globally_at_height(steps, round == 0);
       iterations += m_statistics.global_iterations;
       ++m_statistics.global_rounds;
       if(!m_options.optimize_height)
@@ -403,6 +480,7 @@ private:
     update_height();
     m_statistics.global_iterations = iterations;
     m_statistics.seconds_global = std::chrono::duration<double>(Clock::now() - start).count();
+    return converged;
   }
 
   /// Sets the height to the minimizer of the stretch of the current map (its u and
@@ -415,6 +493,22 @@ private:
     const double change = std::abs(h / m_height - 1);
     set_height(h);
     return change;
+  }
+
+  /// The global optimizer with the steps of level `k` of its cascade, on the active mesh.
+  bool optimize_cascade_level(int rounds, std::size_t k)
+  {
+    const bool converged = optimize_globally(rounds, m_options.global_level_steps[k]);
+    m_statistics.cascade_vertices.push_back(static_cast<int>(m_replay->number_of_active_vertices()));
+    m_statistics.cascade_converged.push_back(converged);
+    return converged;
+  }
+
+  /// The number of vertices past which level `k` of the global optimizer's cascade runs.
+  std::size_t cascade_level_vertices(std::size_t k) const
+  {
+    const std::size_t finer = m_options.global_level_steps.size() - 1 - k;
+    return static_cast<std::size_t>(m_options.global_vertex_limit) >> finer;
   }
 
   /// The exact minimizer of the stretch of the current map (active faces) over h.
@@ -455,8 +549,9 @@ private:
     m_statistics.heights.push_back(h);
   }
 
-  /// One run of the global optimizer at the current height.
-  void optimize_globally_at_height()
+  /// One run of the global optimizer at the current height, of `steps` Newton steps at
+  /// most; `first` of its level (the statistics are those of the last level).
+  bool optimize_globally_at_height(int steps, bool first)
   {
     m_area = active_surface_area();
     m_scale = surface_scale(m_area, m_height);
@@ -466,16 +561,17 @@ private:
       if(m_replay->is_active_face(f))
         faces.push_back(f);
     Global_optimizer_options options;
-    options.max_iterations = m_options.max_global_iterations;
+    options.max_iterations = steps;
     options.steps_per_factorization = m_options.global_steps_per_factorization;
     const Global_optimizer_result r =
       minimize_symmetric_stretch(m_mesh, m_replay->faces(), faces, m_scale, m_u, m_v, m_offset, options);
     m_statistics.global_vertices = m_replay->number_of_active_vertices();
     m_statistics.global_iterations = r.iterations;
-    if(m_statistics.global_rounds == 0)
+    if(first)
       m_statistics.global_energy_before = r.energy_before;
     m_statistics.global_energy_after = r.energy_after;
     m_statistics.seconds_global = r.seconds;
+    return r.converged;
   }
 
   // --- base mesh and splits ---
@@ -781,6 +877,8 @@ private:
   std::vector<Vertex_workspace> m_workspaces; // one per thread of m_loop
   Star_table m_stars;                         // of the pass under way
   std::vector<double> m_decrease;             // per vertex, of the pass under way
+  std::vector<char> m_revisit;                // per vertex, by the next final sweep
+  std::size_t m_visited = 0;                  // vertices, by the last pass
 };
 
 } // namespace Cylindrical
