@@ -363,6 +363,28 @@ TEST(GlobalStretchOptimizer, InvalidStartMovesNothing)
   EXPECT_EQ(s.offsets, folded.offsets);
 }
 
+namespace {
+
+struct Progressive_run
+{
+  SMP::Error_code code = SMP::OK;
+  std::string message;
+  cyl::Cylindrical_map map;
+  cyl::Progressive_statistics statistics;
+};
+
+Progressive_run run_progressive(const cyl::Tube_mesh& mesh, const cyl::Progressive_options& options, double height)
+{
+  Progressive_run run;
+  cyl::Progressive_parameterization method(mesh, options);
+  run.map.height = height;
+  run.code = method.run(run.map, run.message, [](const char*) {});
+  run.statistics = method.statistics();
+  return run;
+}
+
+} // namespace
+
 TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
 {
   // With a low vertex limit the optimizer runs on the active faces of an intermediate
@@ -372,12 +394,10 @@ TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
   const double height = cyl::conformal_height(mesh);
   cyl::Progressive_options options;
   options.global_vertex_limit = 300;
-  cyl::Progressive_parameterization method(mesh, options);
-  cyl::Cylindrical_map map;
-  map.height = height;
-  std::string message;
-  ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
-  const cyl::Progressive_statistics& stats = method.statistics();
+  const Progressive_run run = run_progressive(mesh, options, height);
+  ASSERT_EQ(run.code, SMP::OK) << run.message;
+  const cyl::Progressive_statistics& stats = run.statistics;
+  const cyl::Cylindrical_map& map = run.map;
   EXPECT_EQ(stats.global_vertices, 301);
   EXPECT_GT(stats.global_iterations, 0);
   EXPECT_LT(stats.global_energy_after, stats.global_energy_before);
@@ -400,12 +420,9 @@ TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceS
     cyl::Progressive_options options;
     options.global_vertex_limit = 300;
     options.global_level_steps = steps;
-    cyl::Progressive_parameterization method(mesh, options);
-    cyl::Cylindrical_map map;
-    map.height = height;
-    std::string message;
-    ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
-    const cyl::Progressive_statistics& stats = method.statistics();
+    const Progressive_run run = run_progressive(mesh, options, height);
+    ASSERT_EQ(run.code, SMP::OK) << run.message;
+    const cyl::Progressive_statistics& stats = run.statistics;
     const std::vector<int> thresholds = steps.size() == 1 ? std::vector<int>{300} : std::vector<int>{75, 150, 300};
     ASSERT_FALSE(stats.cascade_vertices.empty());
     ASSERT_EQ(stats.cascade_vertices.size(), stats.cascade_converged.size());
@@ -418,7 +435,7 @@ TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceS
     }
     if(steps == std::vector<int>{2, 2, 2}) // two steps cannot settle the first level: all three run
       EXPECT_EQ(stats.cascade_vertices.size(), 3u);
-    const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
+    const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
     EXPECT_TRUE(check.valid) << check.message;
   }
 }
@@ -433,18 +450,15 @@ TEST(GlobalStretchOptimizer, FinalSweepsRevisitOnlyWhereTheLastOneGained)
   cyl::Progressive_options options;
   options.final_tolerance = 0;
   options.max_final_sweeps = 4;
-  cyl::Progressive_parameterization method(mesh, options);
-  cyl::Cylindrical_map map;
-  map.height = cyl::conformal_height(mesh);
-  std::string message;
-  ASSERT_EQ(method.run(map, message, [](const char*) {}), SMP::OK) << message;
-  const cyl::Progressive_statistics& stats = method.statistics();
+  const Progressive_run run = run_progressive(mesh, options, cyl::conformal_height(mesh));
+  ASSERT_EQ(run.code, SMP::OK) << run.message;
+  const cyl::Progressive_statistics& stats = run.statistics;
   ASSERT_EQ(stats.final_sweeps, 4);
   ASSERT_EQ(stats.final_sweep_visits.size(), static_cast<std::size_t>(stats.final_sweeps));
   EXPECT_EQ(stats.final_sweep_visits.front(), static_cast<std::size_t>(mesh.number_of_vertices()));
   for(std::size_t k = 1; k < stats.final_sweep_visits.size(); ++k)
     EXPECT_LT(stats.final_sweep_visits[k], stats.final_sweep_visits.front()) << "sweep " << k;
-  const auto check = cyl::check_map(mesh, map, cyl::corner_opposites(mesh));
+  const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
   EXPECT_TRUE(check.valid) << check.message;
 }
 
