@@ -150,11 +150,6 @@ public:
         end_phase("height");
         build();
       }
-      if(!(m_height > 0) || !std::isfinite(m_height))
-      {
-        message = "the conformal modulus could not be computed";
-        return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-      }
     }
     else
       build();
@@ -163,7 +158,9 @@ public:
       m_height = coarse_conformal_height();
     if(!(m_height > 0) || !std::isfinite(m_height))
     {
-      message = "the conformal modulus of a coarse level, the start of the height, could not be computed";
+      message = m_options.conformal_height
+                  ? "the conformal modulus could not be computed"
+                  : "the conformal modulus of a coarse level, the start of the height, could not be computed";
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     }
     m_statistics.heights.assign(1, m_height);
@@ -241,9 +238,13 @@ public:
         energy = total_energy();
       // after the first sweep (or a change of the height), only where the last one gained
       const bool everywhere = sweep == 0 || height_change > m_options.height_tolerance;
+      std::size_t visits = 0;
+      for(const std::vector<int>& vertices : m_stars.colour_classes())
+        for(int vertex : vertices)
+          visits += (everywhere || m_revisit[vertex]) ? 1 : 0;
+      m_statistics.final_sweep_visits.push_back(visits);
       const double decrease = sweep_stars(everywhere ? nullptr : &m_revisit);
       mark_vertices_to_revisit();
-      m_statistics.final_sweep_visits.push_back(m_visited);
       ++m_statistics.final_sweeps;
       if(!report_progress(0.9 + 0.1 * double(sweep + 1) / sweeps))
         return cancelled(message);
@@ -403,10 +404,6 @@ private:
         if(visit == nullptr || (*visit)[vertex])
           m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_workspaces[slot]);
       });
-    m_visited = 0;
-    for(const std::vector<int>& vertices : m_stars.colour_classes())
-      for(int vertex : vertices)
-        m_visited += (visit == nullptr || (*visit)[vertex]) ? 1 : 0;
     double decrease = 0;
     for(double d : m_decrease)
       decrease += d;
@@ -878,7 +875,6 @@ private:
   Star_table m_stars;                         // of the pass under way
   std::vector<double> m_decrease;             // per vertex, of the pass under way
   std::vector<char> m_revisit;                // per vertex, by the next final sweep
-  std::size_t m_visited = 0;                  // vertices, by the last pass
 };
 
 } // namespace Cylindrical
