@@ -3,10 +3,11 @@
 // built with TBB (CGAL's convention: CGAL_LINKED_WITH_TBB); a plain loop otherwise. The
 // body gets the index and a slot in [0, slots()) that no other iteration running at the
 // same time has, for scratch memory per thread. Two independent jobs can also run side
-// by side.
+// by side, or a loop beside a job of the calling thread.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 
@@ -14,6 +15,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -43,7 +45,8 @@ public:
   /// how many threads run the loops, at most
   int slots() const { return m_slots; }
 
-  /// `body(i, slot)` for every `i` in `[0, n)`; on one thread when `n < grain`.
+  /// `body(i, slot)` for every `i` in `[0, n)`, in chunks of `grain / 4` (at least 1); on
+  /// one thread when `n < grain`.
   template <class Body>
   void run(std::size_t n, const Body& body, std::size_t grain = 256) const
   {
@@ -51,7 +54,7 @@ public:
     if(m_arena && n >= grain)
     {
       m_arena->execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain / 4),
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(1, grain / 4)),
                           [&](const tbb::blocked_range<std::size_t>& range) {
                             const int slot = tbb::this_task_arena::current_thread_index();
                             for(std::size_t i = range.begin(); i != range.end(); ++i)
@@ -63,6 +66,34 @@ public:
 #endif
     for(std::size_t i = 0; i < n; ++i)
       body(i, 0);
+  }
+
+  /// `body(i, slot)` for every `i` in `[0, n)`, in parallel, while the calling thread
+  /// runs `side()`, then joins the loop: a job that only reads what the loop reads.
+  template <class Body, class Side>
+  void run_beside(std::size_t n, const Body& body, const Side& side) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_arena && m_slots > 1)
+    {
+      m_arena->execute([&] {
+        tbb::task_group group;
+        group.run([&] {
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+            const int slot = tbb::this_task_arena::current_thread_index();
+            for(std::size_t i = range.begin(); i != range.end(); ++i)
+              body(i, slot);
+          });
+        });
+        side();
+        group.wait();
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i)
+      body(i, 0);
+    side();
   }
 
   /// `first()` and `second()`, at the same time when there are two threads or more (an

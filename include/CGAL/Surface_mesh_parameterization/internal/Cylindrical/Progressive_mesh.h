@@ -603,6 +603,24 @@ struct Vertex_star
   bool closed = false;
 };
 
+/// Scratch arrays of `Progressive_mesh_replay::ordered_star`, per vertex: one per thread.
+struct Star_scratch
+{
+  std::vector<int> slot;
+  std::vector<unsigned> slot_stamp, pred_stamp;
+  unsigned stamp = 0;
+
+  void fit(std::size_t number_of_vertices)
+  {
+    if(slot.size() >= number_of_vertices)
+      return;
+    slot.assign(number_of_vertices, -1);
+    slot_stamp.assign(number_of_vertices, 0);
+    pred_stamp.assign(number_of_vertices, 0);
+    stamp = 0;
+  }
+};
+
 /// \brief replays a `Progressive_mesh` from its base, one vertex split at a time.
 ///
 /// Holds the current vertex triple of every face (indexed by input face id), an active
@@ -613,9 +631,7 @@ class Progressive_mesh_replay
 {
 public:
   explicit Progressive_mesh_replay(const Progressive_mesh& pm)
-    : m_pm(pm), m_faces(pm.faces), m_active(pm.faces.size(), 0), m_vf(pm.number_of_vertices),
-      m_slot(pm.number_of_vertices, -1), m_slot_stamp(pm.number_of_vertices, 0),
-      m_pred_stamp(pm.number_of_vertices, 0)
+    : m_pm(pm), m_faces(pm.faces), m_active(pm.faces.size(), 0), m_vf(pm.number_of_vertices)
   {
     for(int f : pm.base_faces) activate(f);
     m_active_vertices = static_cast<int>(pm.base_vertices.size());
@@ -661,27 +677,32 @@ public:
 
   /// \brief the ccw 1-ring of `v` (see `Vertex_star`), in O(degree). Uses scratch arrays
   /// of the object: not thread safe.
-  void ordered_star(int v, Vertex_star& star) const
+  void ordered_star(int v, Vertex_star& star) const { ordered_star(v, star, m_scratch); }
+
+  /// \brief the same with the caller's scratch arrays: threads that each have their own
+  /// can find stars at the same time (while no split is applied).
+  void ordered_star(int v, Vertex_star& star, Star_scratch& scratch) const
   {
     star.neighbors.clear();
     star.faces.clear();
     star.closed = false;
     const std::vector<int>& fv = m_vf[v];
     if(fv.empty()) return;
-    const unsigned s = ++m_stamp;
+    scratch.fit(m_vf.size());
+    const unsigned s = ++scratch.stamp;
     for(int f : fv) {
       const Triangle& t = m_faces[f];
       const int i = progressive_mesh_impl::index_in(t, v);
       const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
-      m_slot[a] = f;
-      m_slot_stamp[a] = s;
-      m_pred_stamp[b] = s;
+      scratch.slot[a] = f;
+      scratch.slot_stamp[a] = s;
+      scratch.pred_stamp[b] = s;
     }
     int start = -1;
     for(int f : fv) {
       const Triangle& t = m_faces[f];
       const int a = t[(progressive_mesh_impl::index_in(t, v) + 1) % 3];
-      if(m_pred_stamp[a] != s) { start = a; break; }
+      if(scratch.pred_stamp[a] != s) { start = a; break; }
     }
     star.closed = (start < 0);
     if(star.closed) {
@@ -691,9 +712,9 @@ public:
     int n = start;
     for(std::size_t steps = 0; steps <= fv.size(); ++steps) {
       star.neighbors.push_back(n);
-      if(m_slot_stamp[n] != s) break; // end of an open fan
-      const int f = m_slot[n];
-      m_slot_stamp[n] = 0;            // each face once, even on broken input
+      if(scratch.slot_stamp[n] != s) break; // end of an open fan
+      const int f = scratch.slot[n];
+      scratch.slot_stamp[n] = 0;            // each face once, even on broken input
       star.faces.push_back(f);
       const Triangle& t = m_faces[f];
       n = t[(progressive_mesh_impl::index_in(t, v) + 2) % 3];
@@ -723,9 +744,7 @@ private:
   std::size_t m_next = 0;
   int m_active_faces = 0;
   int m_active_vertices = 0;
-  mutable std::vector<int> m_slot;
-  mutable std::vector<unsigned> m_slot_stamp, m_pred_stamp;
-  mutable unsigned m_stamp = 0;
+  mutable Star_scratch m_scratch;
 };
 
 } // namespace Cylindrical
