@@ -72,7 +72,7 @@ inline po::options_description visible_options(Command_line_options& o, Unparsed
     ("stats-json", po::value(&o.stats_json)->value_name("FILE"),
      "distortion measures, height, counts and phase times as JSON")
     ("threads", po::value(&u.threads)->value_name("N"),
-     "threads of the linear solver's dense kernels and of the progressive method's passes, whose map "
+     "threads of the linear solver's dense kernels and of the progressive method's passes and splits, whose map "
      "is the same for any number (default: the idle cores)")
     ("quiet", po::bool_switch(&o.quiet), "no progress or summary on standard error")
     ("help,h", po::bool_switch(&o.help), "this text");

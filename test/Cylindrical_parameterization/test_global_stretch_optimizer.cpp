@@ -3,8 +3,9 @@
 // a valid map with a lower energy and bit-exact boundary rows, the isometry of the
 // straight cylinder, the coarse-level calls inside the progressive method (its cascade of
 // levels), the final sweeps that revisit only where they gained, the conformal height
-// solved beside the progressive mesh, and the progressive result below the linear map's
-// stretch on every generated tube.
+// solved beside the progressive mesh, the batches of splits settled at once (independent,
+// checked on a replay of their own, and the map of one split at a time), and the
+// progressive result below the linear map's stretch on every generated tube.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
@@ -14,6 +15,7 @@
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_parameterization.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Split_batcher.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
 
 #include <Eigen/Dense>
@@ -21,6 +23,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <random>
 #include <string>
 
@@ -497,6 +500,166 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
   EXPECT_EQ(maps[0].u, maps[1].u);
   EXPECT_EQ(maps[0].v, maps[1].v);
   EXPECT_EQ(maps[0].turns, maps[1].turns);
+}
+
+namespace {
+
+/// Whether the next `size` splits of `replay` (which applies them) could be settled in
+/// any order: replayed one at a time, the stars and incident faces of a split's new
+/// vertex and of its neighbours just after it are those at the end of the batch (the
+/// later splits did not change them), and at the end no split's new vertex or neighbour
+/// is in the closed 1-ring of another split's (what settling one writes, the other does
+/// not read).
+::testing::AssertionResult batch_is_independent(cyl::Progressive_mesh_replay& replay, std::size_t size)
+{
+  const std::size_t first = replay.next_split_index();
+  std::vector<std::vector<int>> written(size); // per split: its new vertex and neighbours
+  std::vector<std::vector<cyl::Vertex_star>> stars(size);
+  std::vector<std::vector<std::vector<int>>> incident(size);
+  for(std::size_t k = 0; k < size; ++k)
+  {
+    const cyl::Vertex_split& s = replay.apply_next_split();
+    written[k] = replay.ordered_star(s.removed).neighbors;
+    written[k].push_back(s.removed);
+    for(int w : written[k])
+    {
+      stars[k].push_back(replay.ordered_star(w));
+      incident[k].push_back(replay.incident_faces(w));
+    }
+  }
+  std::map<int, std::size_t> owner; // moved vertex -> split
+  for(std::size_t k = 0; k < size; ++k)
+    for(std::size_t i = 0; i < written[k].size(); ++i)
+    {
+      const int w = written[k][i];
+      const cyl::Vertex_star now = replay.ordered_star(w);
+      if(now.neighbors != stars[k][i].neighbors || now.faces != stars[k][i].faces ||
+         replay.incident_faces(w) != incident[k][i])
+        return ::testing::AssertionFailure() << "split " << first + k << ": the star of vertex " << w
+                                             << " changed later in its batch";
+      if(!owner.emplace(w, k).second)
+        return ::testing::AssertionFailure() << "splits " << first + owner[w] << " and " << first + k
+                                             << " both move vertex " << w;
+    }
+  for(std::size_t k = 0; k < size; ++k)
+    for(int w : written[k])
+      for(int x : replay.ordered_star(w).neighbors)
+      {
+        const auto o = owner.find(x);
+        if(o != owner.end() && o->second != k)
+          return ::testing::AssertionFailure() << "split " << first + k << " reads vertex " << x << ", which split "
+                                               << first + o->second << " of its batch moves";
+      }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult batches_are_independent(const cyl::Progressive_mesh& pm, const std::vector<int>& sizes)
+{
+  cyl::Progressive_mesh_replay replay(pm);
+  for(int size : sizes)
+  {
+    const ::testing::AssertionResult independent = batch_is_independent(replay, static_cast<std::size_t>(size));
+    if(!independent)
+      return independent;
+  }
+  if(replay.next_split_index() != pm.splits.size())
+    return ::testing::AssertionFailure() << "the batches hold " << replay.next_split_index() << " of "
+                                         << pm.splits.size() << " splits";
+  return ::testing::AssertionSuccess();
+}
+
+} // namespace
+
+TEST(ProgressiveSplits, BatchesOfDisjointRegionsGiveTheMapOfOneSplitAtATime)
+{
+  // Consecutive splits with disjoint regions are applied together and settled in
+  // parallel (or in order, on one thread, after the later ones' topology changed): the
+  // batches must be independent, checked on a replay of their own, the map must be that
+  // of one split at a time, bit for bit, and the batches must be real.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 40000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const double height = cyl::conformal_height(mesh);
+  const auto run_with = [&](int batch_limit, int threads) {
+    cyl::Progressive_options options;
+    options.split_batch_limit = batch_limit;
+    options.threads = threads;
+    return run_progressive(mesh, options, height);
+  };
+  const Progressive_run one_at_a_time = run_with(1, 1);
+  ASSERT_EQ(one_at_a_time.code, SMP::OK) << one_at_a_time.message;
+  const std::size_t splits = one_at_a_time.statistics.split_batch_sizes.size();
+  ASSERT_GT(splits, 10000u);
+  const cyl::Progressive_mesh pm = cyl::build_progressive_mesh(mesh); // the method's own
+  ASSERT_EQ(pm.splits.size(), splits);
+  for(int threads : {1, 2})
+  {
+    const Progressive_run batched = run_with(64, threads);
+    ASSERT_EQ(batched.code, SMP::OK) << threads << " threads: " << batched.message;
+    EXPECT_LT(batched.statistics.split_batch_sizes.size(), splits / 4) << threads << " threads";
+    EXPECT_TRUE(batches_are_independent(pm, batched.statistics.split_batch_sizes)) << threads << " threads";
+    EXPECT_EQ(batched.statistics.exact_placements, one_at_a_time.statistics.exact_placements);
+    EXPECT_EQ(batched.map.u, one_at_a_time.map.u) << threads << " threads";
+    EXPECT_EQ(batched.map.v, one_at_a_time.map.v) << threads << " threads";
+    EXPECT_EQ(batched.map.turns, one_at_a_time.map.turns) << threads << " threads";
+  }
+}
+
+namespace {
+
+/// Claims a batch from every `stride`-th split of the progressive mesh of `mesh`, and
+/// from every split that a split of the vertex it re-inserts follows within 8 splits
+/// (that vertex is not in the topology yet when the batch is claimed), and checks each
+/// batch on a replay of its own. Returns how many of those splits were followed at once.
+std::size_t check_batches_from(const cyl::Tube_mesh& mesh, std::size_t stride, std::size_t& longest)
+{
+  const cyl::Progressive_mesh pm = cyl::build_progressive_mesh(mesh);
+  std::vector<std::size_t> inserted_by(pm.number_of_vertices, pm.splits.size());
+  std::vector<char> start(pm.splits.size(), 0);
+  std::size_t followed_at_once = 0;
+  for(std::size_t i = 0; i < pm.splits.size(); ++i)
+  {
+    const std::size_t previous = inserted_by[pm.splits[i].kept];
+    if(previous < i && i - previous <= 8)
+      start[previous] = 1;
+    followed_at_once += (previous + 1 == i) ? 1 : 0;
+    inserted_by[pm.splits[i].removed] = i;
+    start[i] = start[i] || i % stride == 0;
+  }
+  cyl::Progressive_mesh_replay replay(pm);
+  cyl::Split_batcher batcher;
+  for(std::size_t i = 0; i < pm.splits.size(); ++i, replay.apply_next_split())
+  {
+    if(!start[i])
+      continue;
+    const std::vector<std::size_t>& batch = batcher.claim(replay, i, 64);
+    EXPECT_FALSE(batch.empty()) << "from split " << i;
+    for(std::size_t k = 0; k < batch.size(); ++k)
+      EXPECT_EQ(batch[k], i + k);
+    cyl::Progressive_mesh_replay probe = replay;
+    EXPECT_TRUE(batch_is_independent(probe, batch.size())) << "batch from split " << i;
+    longest = std::max(longest, batch.size());
+  }
+  EXPECT_EQ(batcher.claim(replay, pm.splits.size(), 64).size(), 0u);
+  return followed_at_once;
+}
+
+} // namespace
+
+TEST(ProgressiveSplits, ClaimedBatchesAreIndependentWhereverTheyStart)
+{
+  // From every split of small tubes whose progressive meshes split a vertex right after
+  // re-inserting it, and from many splits of a large one.
+  std::size_t followed_at_once = 0, longest = 0;
+  for(const auto& tube : {std::make_pair(SMP::Tube_shape::Knot, 600), std::make_pair(SMP::Tube_shape::Spring, 800),
+                          std::make_pair(SMP::Tube_shape::Bent, 3200)})
+  {
+    const auto resolution = SMP::tube_resolution(tube.first, tube.second);
+    followed_at_once += check_batches_from(tube_arrays(tube.first, resolution.first, resolution.second), 1, longest);
+  }
+  EXPECT_GT(followed_at_once, 0u);
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 40000);
+  check_batches_from(tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second), 61, longest);
+  EXPECT_GE(longest, 16u);
 }
 
 namespace {

@@ -91,8 +91,10 @@ enum number_of_threads_t { number_of_threads };
 ///   \cgalParamNBegin{number_of_threads}
 ///     \cgalParamDescription{progressive method: the threads of its passes over all
 ///       vertices, which optimize the vertices of one colour of a fixed colouring at the
-///       same time, so the map is the same for any number; 0: all the cores. Without TBB
-///       (`CGAL_LINKED_WITH_TBB` undefined) the passes run on the calling thread}
+///       same time, and of its vertex splits, settled in batches of consecutive splits
+///       whose regions are disjoint; the map is the same for any number; 0: all the
+///       cores. Without TBB (`CGAL_LINKED_WITH_TBB` undefined) everything runs on the
+///       calling thread}
 ///     \cgalParamType{`int`, at least 0}
 ///     \cgalParamDefault{0}
 ///   \cgalParamNEnd
@@ -132,7 +134,7 @@ struct Cylindrical_named_parameters : CGAL::Named_function_parameters<T, Tag, Ba
   CGAL_CYLINDRICAL_ADD_SETTER(progress_callback, internal_np::progress_callback_t)
   /// sets `verify_each_split`: check the whole map after every vertex split
   CGAL_CYLINDRICAL_ADD_SETTER(verify_each_split, internal_np::verify_each_split_t)
-  /// sets `number_of_threads`: the threads of the progressive method's passes (0: all the cores)
+  /// sets `number_of_threads`: the threads of the progressive method's passes and splits (0: all the cores)
   CGAL_CYLINDRICAL_ADD_SETTER(number_of_threads, internal_np::number_of_threads_t)
   /// sets CGAL's `vertex_point_map`: the points of the vertices
   CGAL_CYLINDRICAL_ADD_SETTER(vertex_point_map, CGAL::internal_np::vertex_point_t)
@@ -165,7 +167,7 @@ CGAL_CYLINDRICAL_ADD_STARTER(max_final_sweeps, internal_np::max_final_sweeps_t)
 CGAL_CYLINDRICAL_ADD_STARTER(progress_callback, internal_np::progress_callback_t)
 /// starts a pack with `verify_each_split`: check the whole map after every vertex split
 CGAL_CYLINDRICAL_ADD_STARTER(verify_each_split, internal_np::verify_each_split_t)
-/// starts a pack with `number_of_threads`: the threads of the progressive method's passes (0: all the cores)
+/// starts a pack with `number_of_threads`: the threads of the progressive method's passes and splits (0: all the cores)
 CGAL_CYLINDRICAL_ADD_STARTER(number_of_threads, internal_np::number_of_threads_t)
 /// starts a pack with CGAL's `vertex_point_map`: the points of the vertices
 CGAL_CYLINDRICAL_ADD_STARTER(vertex_point_map, CGAL::internal_np::vertex_point_t)

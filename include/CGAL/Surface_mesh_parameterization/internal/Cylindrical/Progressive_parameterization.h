@@ -22,10 +22,12 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Optimal_height.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parallel_loop.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Split_batcher.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_table.h>
 
 #include <algorithm>
+#include <cassert>
 #include <array>
 #include <cmath>
 #include <chrono>
@@ -88,8 +90,15 @@ struct Progressive_options
   int max_height_rounds = 8;
   /// rounds of the global optimizer, with the height, on its level (if not the one above)
   int max_fine_height_rounds = 1;
-  /// check the whole map after every split (quadratic: for tests)
+  /// check the whole map after every split (quadratic: for tests; settles one split at
+  /// a time)
   bool verify_each_split = false;
+  /// Splits settled at once, at most: consecutive splits whose regions (the 2-ring of the
+  /// split vertex, all that placing and optimizing the new vertex with its neighbours
+  /// reads or writes) are disjoint are applied together, then settled in parallel, with
+  /// the map of one split at a time. 0: as many as that allows (up to 64) when there is
+  /// more than one thread, else 1.
+  int split_batch_limit = 0;
   /// threads of the passes over all vertices (0: all the cores); the map is the same for
   /// any number
   int threads = 0;
@@ -106,6 +115,8 @@ struct Progressive_statistics
   double global_energy_before = 0, global_energy_after = 0, seconds_global = 0;
   bool reached_prism = false;
   std::size_t exact_placements = 0;
+  /// the sizes of the batches the splits were settled in, in order (all 1: one at a time)
+  std::vector<int> split_batch_sizes;
   /// optimize_height: the heights set, in order (the first is the start), and the
   /// rounds of the global optimizer
   std::vector<double> heights;
@@ -179,19 +190,23 @@ public:
     bool height_settled = !m_options.optimize_height;
     const std::size_t levels = m_options.global_level_steps.size();
     std::size_t level = 0; // of the global optimizer's cascade, the next to run
-    for(std::size_t i = 0; i < splits; ++i)
+    // whether `active` vertices call for a global pass, the height or a level of the cascade
+    const auto pass_due = [&](std::size_t active) {
+      return active > m_options.refresh_factor * vertices_at_last_pass ||
+             (!height_settled && active > static_cast<std::size_t>(m_options.height_settle_vertices)) ||
+             (level < levels && active > cascade_level_vertices(level));
+    };
+    const std::size_t batch_limit = split_batch_limit();
+    m_batcher.claim(*m_replay, 0, batch_limit);
+    while(!m_replay->done())
     {
-      const Vertex_split& s = m_replay->apply_next_split();
-      code = place_split_vertex(s, message);
+      const std::size_t first = m_replay->next_split_index();
+      apply_claimed_splits(pass_due);
+      // while the batch is settled, the next one is claimed: the topology stays as it is
+      const std::size_t next = m_replay->next_split_index();
+      code = settle_split_batch(message, [&] { m_batcher.claim(*m_replay, next, batch_limit); });
       if(code != OK)
         return code;
-      // the paper's order: the new vertex, its neighbours, the new vertex again; its
-      // star, found for the placement, stays as it is meanwhile
-      std::swap(m_star, m_star_after_split);
-      optimize_vertex_in(s.removed, m_star_after_split, m_workspaces[0]);
-      for(int n : m_star_after_split.neighbors)
-        optimize_vertex(n);
-      optimize_vertex_in(s.removed, m_star_after_split, m_workspaces[0]);
       const std::size_t active = m_replay->number_of_active_vertices();
       if(active > m_options.refresh_factor * vertices_at_last_pass)
       {
@@ -213,7 +228,9 @@ public:
       }
       if(m_options.verify_each_split && !verify(message))
         return ERROR_NO_1_TO_1_MAPPING;
-      if((i & 1023) == 0 && !report_progress(0.9 * double(i) / double(splits)))
+      // every 1024 splits, as the last split of the batch
+      const std::size_t last = m_replay->next_split_index() - 1;
+      if(((last >> 10) << 10) >= first && !report_progress(0.9 * double(last) / double(splits)))
         return cancelled(message);
     }
     end_phase("splits");
@@ -326,12 +343,12 @@ private:
   /// The 1-ring of `vertex` lifted next to it: x in unrolled units relative to the
   /// vertex, y = v.
   template <class Star>
-  void lift_ring(int vertex, const Star& star, Lifted_ring& ring) const
+  void lift_ring(int vertex, const Star& star, double scale, Lifted_ring& ring) const
   {
     ring.clear();
     ring.closed = star.closed;
     ring.centre_3 = m_mesh.points[vertex];
-    ring.scale = m_scale;
+    ring.scale = scale;
     const double period = Cylinder_domain_traits::unrolled_period();
     auto add = [&](int f, int neighbour) {
       const Triangle& t = m_replay->face(f);
@@ -347,23 +364,26 @@ private:
       add(star.faces.back(), star.neighbors.back());
   }
 
-  /// What one optimization of a vertex needs for itself: one per thread.
+  /// What one optimization of a vertex, or one split, needs for itself: one per thread.
   struct Vertex_workspace
   {
     Lifted_ring ring;
     Local_optimizer optimizer;
+    Star_kernel kernel;
+    Vertex_star star, new_vertex_star;
+    Star_scratch scratch;
   };
 
   /// Moves `vertex` to a better place in its star, if it finds one that stays valid;
   /// returns the decrease of the energy (0: it did not move). Writes only the vertex's
   /// own (u, v) and corner offsets, and reads only its star's: vertices of no common
-  /// face can be optimized at the same time.
+  /// face can be optimized at the same time. `scale`: of the energy (surface_scale).
   template <class Star>
-  double optimize_vertex_in(int vertex, const Star& star, Vertex_workspace& w)
+  double optimize_vertex_in(int vertex, const Star& star, double scale, Vertex_workspace& w)
   {
     if(star.faces.empty())
       return 0;
-    lift_ring(vertex, star, w.ring);
+    lift_ring(vertex, star, scale, w.ring);
     const Vec2 start{0.0, m_v[vertex]};
     const Local_optimization_result r = w.optimizer.optimize(w.ring, start);
     if(!(r.energy_after < r.energy_before) || r.point == start)
@@ -376,10 +396,10 @@ private:
     return r.energy_before - r.energy_after;
   }
 
-  void optimize_vertex(int vertex)
+  void optimize_vertex(int vertex, double scale, Vertex_workspace& w)
   {
-    m_replay->ordered_star(vertex, m_star);
-    optimize_vertex_in(vertex, m_star, m_workspaces[0]);
+    m_replay->ordered_star(vertex, w.star, w.scratch);
+    optimize_vertex_in(vertex, w.star, scale, w);
   }
 
   /// One pass over all active vertices; returns the energy decrease.
@@ -402,7 +422,7 @@ private:
       m_loop.run(vertices.size(), [&](std::size_t i, int slot) {
         const int vertex = vertices[i];
         if(visit == nullptr || (*visit)[vertex])
-          m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_workspaces[slot]);
+          m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_scale, m_workspaces[slot]);
       });
     double decrease = 0;
     for(double d : m_decrease)
@@ -711,7 +731,90 @@ private:
     }
   }
 
-  Error_code place_split_vertex(const Vertex_split& s, std::string& message)
+  std::size_t split_batch_limit() const
+  {
+    if(m_options.verify_each_split)
+      return 1;
+    if(m_options.split_batch_limit > 0)
+      return static_cast<std::size_t>(m_options.split_batch_limit);
+    return m_loop.slots() > 1 ? 64 : 1;
+  }
+
+  /// A split applied to the replay, its new vertex not yet placed.
+  struct Pending_split
+  {
+    const Vertex_split* split = nullptr;
+    double scale = 1; // of the energy, with the split's faces
+    Error_code code = OK;
+    bool exact = false; // placed with exact constructions
+    std::string message;
+  };
+
+  /// Applies the claimed splits in order, up to the first after which `stop(active
+  /// vertices)` holds (a prefix of a batch is a batch).
+  template <class Stop>
+  void apply_claimed_splits(const Stop& stop)
+  {
+    m_pending.clear();
+    for(std::size_t i : m_batcher.batch())
+    {
+      assert(i == m_replay->next_split_index());
+      (void)i;
+      const Vertex_split& s = m_replay->apply_next_split();
+      m_area += face_area(s.left_face) + (s.right_face >= 0 ? face_area(s.right_face) : 0.0);
+      Pending_split pending;
+      pending.split = &s;
+      pending.scale = surface_scale(m_area, m_height);
+      m_pending.push_back(pending);
+      if(stop(static_cast<std::size_t>(m_replay->number_of_active_vertices())))
+        break;
+    }
+  }
+
+  /// Places and optimizes the new vertices of the batch, in parallel, while this thread
+  /// runs `beside()`; the error of the first split that failed, if any.
+  template <class Beside>
+  Error_code settle_split_batch(std::string& message, const Beside& beside)
+  {
+    m_loop.run_beside(
+      m_pending.size(),
+      [this](std::size_t k, int slot) {
+        Pending_split& p = m_pending[k];
+        p.code = settle_split(*p.split, p.scale, m_workspaces[slot], p.exact, p.message);
+      },
+      beside);
+    m_statistics.split_batch_sizes.push_back(static_cast<int>(m_pending.size()));
+    for(const Pending_split& p : m_pending)
+    {
+      if(p.code != OK)
+      {
+        message = p.message;
+        return p.code;
+      }
+      m_statistics.exact_placements += p.exact ? 1 : 0;
+    }
+    m_scale = m_pending.back().scale;
+    return OK;
+  }
+
+  /// The new vertex of `s` placed in its kernel, then optimized with its neighbours in the
+  /// paper's order: the new vertex, its neighbours, the new vertex again (its star, found
+  /// for the placement, stays as it is meanwhile).
+  Error_code settle_split(const Vertex_split& s, double scale, Vertex_workspace& w, bool& exact,
+                          std::string& message)
+  {
+    const Error_code code = place_split_vertex(s, scale, w, exact, message);
+    if(code != OK)
+      return code;
+    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w);
+    for(int n : w.new_vertex_star.neighbors)
+      optimize_vertex(n, scale, w);
+    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w);
+    return OK;
+  }
+
+  Error_code place_split_vertex(const Vertex_split& s, double scale, Vertex_workspace& w, bool& exact,
+                                std::string& message)
   {
     // The re-inserted vertex starts where `kept` is: its corners in the changed faces
     // kept their offsets; the two new faces take theirs from a neighbour.
@@ -720,26 +823,24 @@ private:
     lift_new_face(s.left_face, s);
     if(s.right_face >= 0)
       lift_new_face(s.right_face, s);
-    m_area += face_area(s.left_face) + (s.right_face >= 0 ? face_area(s.right_face) : 0.0);
-    m_scale = surface_scale(m_area, m_height);
 
-    m_replay->ordered_star(s.removed, m_star);
-    lift_ring(s.removed, m_star, m_ring);
+    Vertex_star& star = w.new_vertex_star;
+    m_replay->ordered_star(s.removed, star, w.scratch);
+    lift_ring(s.removed, star, scale, w.ring);
     const bool on_boundary = (m_mesh.boundary[s.removed] != INTERIOR);
     const auto stays_valid = [&](const Vec2& p) {
-      return stays_positive(s.removed, m_star, p[0] / Cylinder_domain_traits::unrolled_period(),
+      return stays_positive(s.removed, star, p[0] / Cylinder_domain_traits::unrolled_period(),
                             on_boundary ? m_v[s.kept] : p[1]);
     };
-    const Kernel_placement placement = m_kernel.place(m_ring, stays_valid);
+    const Kernel_placement placement = w.kernel.place(w.ring, stays_valid);
     if(!placement.placed())
     {
       message = "vertex " + std::to_string(s.removed) + " found no position inside its 1-ring's kernel";
       return ERROR_NO_1_TO_1_MAPPING;
     }
-    if(placement.status == KERNEL_PLACED_EXACT)
-      ++m_statistics.exact_placements;
+    exact = (placement.status == KERNEL_PLACED_EXACT);
     const double v = on_boundary ? m_v[s.kept] : placement.point[1];
-    move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v, m_star.faces);
+    move_vertex(s.removed, placement.point[0] / Cylinder_domain_traits::unrolled_period(), v, star.faces);
     return OK;
   }
 
@@ -867,11 +968,10 @@ private:
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
   std::unique_ptr<Progressive_mesh_replay> m_replay;
-  Vertex_star m_star, m_star_after_split;
-  Lifted_ring m_ring;
-  Star_kernel m_kernel;
   Parallel_loop m_loop;
   std::vector<Vertex_workspace> m_workspaces; // one per thread of m_loop
+  std::vector<Pending_split> m_pending;       // the batch of splits under way
+  Split_batcher m_batcher;                   // claims the next batch
   Star_table m_stars;                         // of the pass under way
   std::vector<double> m_decrease;             // per vertex, of the pass under way
   std::vector<char> m_revisit;                // per vertex, by the next final sweep
