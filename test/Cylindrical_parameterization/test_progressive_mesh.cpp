@@ -464,22 +464,49 @@ TEST(ProgressiveMesh, NoDeadEndOnSmallTubes)
   }
 }
 
+::testing::AssertionResult same_progressive_mesh(const Cyl::Progressive_mesh& a, const Cyl::Progressive_mesh& b)
+{
+  if(a.faces != b.faces || a.base_faces != b.base_faces || a.base_vertices != b.base_vertices ||
+     a.changed_faces != b.changed_faces || a.forced_collapses != b.forced_collapses)
+    return ::testing::AssertionFailure() << "different bases, faces or changed faces";
+  if(a.splits.size() != b.splits.size())
+    return ::testing::AssertionFailure() << a.splits.size() << " against " << b.splits.size() << " splits";
+  for(std::size_t i = 0; i < a.splits.size(); ++i) {
+    const Cyl::Vertex_split &x = a.splits[i], &y = b.splits[i];
+    if(!(x.removed == y.removed && x.kept == y.kept && x.left_face == y.left_face && x.right_face == y.right_face &&
+         x.changed_begin == y.changed_begin && x.changed_end == y.changed_end))
+      return ::testing::AssertionFailure() << "split " << i << " differs";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(ProgressiveMesh, Deterministic)
 {
   Tube_mesh m = make_tube(20, 30, 0.2, 0.02, true, 21);
   random_flips(m, 300, 22);
-  const Cyl::Progressive_mesh a = Cyl::build_progressive_mesh(m);
-  const Cyl::Progressive_mesh b = Cyl::build_progressive_mesh(m);
-  EXPECT_EQ(a.faces, b.faces);
-  EXPECT_EQ(a.base_faces, b.base_faces);
-  EXPECT_EQ(a.base_vertices, b.base_vertices);
-  EXPECT_EQ(a.changed_faces, b.changed_faces);
-  ASSERT_EQ(a.splits.size(), b.splits.size());
-  for(std::size_t i = 0; i < a.splits.size(); ++i) {
-    const Cyl::Vertex_split &x = a.splits[i], &y = b.splits[i];
-    EXPECT_TRUE(x.removed == y.removed && x.kept == y.kept && x.left_face == y.left_face &&
-                x.right_face == y.right_face && x.changed_begin == y.changed_begin &&
-                x.changed_end == y.changed_end) << "split " << i;
+  EXPECT_TRUE(same_progressive_mesh(Cyl::build_progressive_mesh(m), Cyl::build_progressive_mesh(m)));
+}
+
+// The heap keys the builder keeps are lower bounds, made exact at the top of the heap
+// and kept, not recomputed, for the neighbours of a collapse: the sequence must be that of
+// a heap of exact keys, with and without the geometric checks (and their forced phase).
+TEST(ProgressiveMesh, LowerBoundKeysGiveTheSequenceOfExactKeys)
+{
+  Tube_mesh irregular = make_tube(20, 30, 0.2, 0.02, true, 21);
+  random_flips(irregular, 300, 22);
+  Tube_mesh twisted = make_tube(9, 11, 0.4, 0.05, true, 77);
+  random_flips(twisted, 100, 78);
+  Cyl::Progressive_mesh_options strict, none;
+  strict.max_normal_angle = 0.0;
+  none.max_normal_angle = -1;
+  const std::vector<std::pair<Tube_mesh, Cyl::Progressive_mesh_options>> cases = {
+    {irregular, {}}, {make_tube(40, 60, 0.1, 0.03, true, 5), {}}, {twisted, strict}, {twisted, none}};
+  for(std::size_t c = 0; c < cases.size(); ++c) {
+    Cyl::Progressive_mesh_options exact = cases[c].second;
+    exact.exact_keys = true;
+    const Cyl::Progressive_mesh bounded = Cyl::build_progressive_mesh(cases[c].first, cases[c].second);
+    EXPECT_TRUE(bounded.reached_prism) << "case " << c;
+    EXPECT_TRUE(same_progressive_mesh(bounded, Cyl::build_progressive_mesh(cases[c].first, exact))) << "case " << c;
   }
 }
 

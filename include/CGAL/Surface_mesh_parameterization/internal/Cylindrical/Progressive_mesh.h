@@ -82,6 +82,9 @@ struct Progressive_mesh_options
   /// carry). The small term breaks the many exact ties of flat regions in favour of
   /// short edges, so the decimation stays even instead of zipping along planar strips.
   double edge_length_weight = 1e-3;
+  /// Every heap key exact (the cost of the cheapest legal target), none a lower bound:
+  /// slower, the same collapse sequence (for tests).
+  bool exact_keys = false;
 };
 
 #ifndef DOXYGEN_RUNNING
@@ -132,6 +135,8 @@ public:
   explicit Vertex_heap(int n) : m_pos(n, -1), m_key(n, 0.0) {}
   bool empty() const { return m_heap.empty(); }
   int top() const { return m_heap.front(); }
+  bool contains(int v) const { return m_pos[v] >= 0; }
+  double key(int v) const { return m_key[v]; }
   void set(int v, double key)
   {
     if(m_pos[v] < 0) {
@@ -422,6 +427,10 @@ private:
   /// its exact key), or takes it out when it has none.
   void schedule_vertex(int v)
   {
+    if(m_options.exact_keys) {
+      update_vertex(v);
+      return;
+    }
     m_exact[v] = 0;
     m_target[v] = -1;
     if(!m_alive[v]) {
@@ -469,8 +478,17 @@ private:
       }
   }
 
+  /// Collapses `r` into `k`, then re-keys `k` and its neighbours. A neighbour's lower
+  /// bound stays a bound, so it is kept rather than recomputed (a quarter of the time of
+  /// the whole build, with the same sequence): the neighbour's targets lose `r`, the
+  /// costs into `k` only grow with `k`'s quadric, the others do not change; a new
+  /// neighbour of `k` takes the least of its bound and its cost into `k`. An exact key
+  /// is recomputed: the collapse may make one of the vertex's cheaper targets legal.
   void collapse(int r, int k, const int* edge_faces, int n_edge_faces)
   {
+    const unsigned s_k = ++m_stamp; // the neighbours of k before the collapse
+    for(int f : m_vf[k])
+      for(int w : m_faces[f]) m_mark[w] = s_k;
     Vertex_split s;
     s.removed = r;
     s.kept = k;
@@ -507,7 +525,11 @@ private:
 
     neighbors(k, m_ring);
     schedule_vertex(k);
-    for(int w : m_ring) schedule_vertex(w);
+    for(int w : m_ring)
+      if(m_exact[w] || !m_heap.contains(w))
+        schedule_vertex(w);
+      else if(m_mark[w] != s_k) // a new neighbour of k: the new target may be the cheapest
+        m_heap.set(w, std::min(m_heap.key(w), cost(w, k)));
   }
 
   Progressive_mesh result(int forced)
