@@ -414,7 +414,8 @@ TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
 TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceSettled)
 {
   // With a limit of 300 vertices the cascade's levels start past 75, 150 and 300
-  // vertices; a level that converged before its last step hands over to the finest.
+  // vertices (too coarse to end the cascade early); a level that converged before its
+  // last step hands over to the finest.
   const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
   const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
   const double height = cyl::conformal_height(mesh);
@@ -429,18 +430,63 @@ TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceS
     const std::vector<int> thresholds = steps.size() == 1 ? std::vector<int>{300} : std::vector<int>{75, 150, 300};
     ASSERT_FALSE(stats.cascade_vertices.empty());
     ASSERT_EQ(stats.cascade_vertices.size(), stats.cascade_converged.size());
+    ASSERT_EQ(stats.cascade_vertices.size(), stats.cascade_iterations.size());
     EXPECT_EQ(stats.cascade_vertices.front(), thresholds.front() + 1) << steps.size() << " levels";
-    EXPECT_EQ(stats.cascade_vertices.back(), thresholds.back() + 1) << steps.size() << " levels";
-    for(std::size_t k = 0; k + 1 < stats.cascade_vertices.size(); ++k)
+    for(std::size_t k = 0; k < stats.cascade_vertices.size(); ++k)
     {
-      const int next = stats.cascade_converged[k] ? thresholds.back() : thresholds[k + 1];
-      EXPECT_EQ(stats.cascade_vertices[k + 1], next + 1) << "after level " << k;
+      const std::size_t level = std::find(thresholds.begin(), thresholds.end(), stats.cascade_vertices[k] - 1) -
+                                thresholds.begin();
+      ASSERT_LT(level, thresholds.size()) << "run " << k;
+      const int budget = steps[level];
+      EXPECT_LE(stats.cascade_iterations[k], budget);
+      EXPECT_LT(stats.cascade_vertices[k], cyl::Progressive_options().cascade_end_vertices);
+      if(level + 1 == thresholds.size())
+        EXPECT_EQ(k + 1, stats.cascade_vertices.size()) << "run " << k << " ends the cascade";
+      else if(k + 1 < stats.cascade_vertices.size())
+      {
+        const int next = stats.cascade_converged[k] ? thresholds.back() : thresholds[level + 1];
+        EXPECT_EQ(stats.cascade_vertices[k + 1], next + 1) << "after run " << k;
+      }
+      else
+        ADD_FAILURE() << "the cascade stopped after run " << k << " before its finest level";
     }
     if(steps == std::vector<int>{2, 2, 2}) // two steps cannot settle the first level: all three run
       EXPECT_EQ(stats.cascade_vertices.size(), 3u);
     const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
     EXPECT_TRUE(check.valid) << check.message;
   }
+}
+
+TEST(GlobalStretchOptimizer, CascadeEndsOnALevelThatConvergedEarlyForAlmostNoStretch)
+{
+  // A smooth tube converges in a few of the first level's steps; the finer levels would
+  // gain next to nothing there (0.0001 to 0.013 % on the generated tubes at 20k faces).
+  // A limit of 4000 vertices puts the levels past 1000, 2000 and 4000 vertices, and the
+  // 3000-vertex knot is smaller than the last: without the early end, the optimizer runs
+  // on the final mesh.
+  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 6000);
+  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const double height = cyl::conformal_height(mesh);
+  cyl::Progressive_options options;
+  options.global_vertex_limit = 4000;
+  const Progressive_run ended = run_progressive(mesh, options, height);
+  options.cascade_end_fraction = 0; // every level runs
+  const Progressive_run full = run_progressive(mesh, options, height);
+  ASSERT_EQ(ended.code, SMP::OK) << ended.message;
+  ASSERT_EQ(full.code, SMP::OK) << full.message;
+  ASSERT_EQ(ended.statistics.cascade_vertices, std::vector<int>{1001});
+  EXPECT_TRUE(ended.statistics.cascade_converged.front());
+  EXPECT_LE(ended.statistics.cascade_iterations.front(), 48 / 4);
+  EXPECT_EQ(full.statistics.cascade_vertices.size(), 2u); // 1000 and the final mesh
+  EXPECT_EQ(full.statistics.cascade_vertices.back(), mesh.number_of_vertices());
+  for(const Progressive_run* run : {&ended, &full})
+  {
+    const auto check = cyl::check_map(mesh, run->map, cyl::corner_opposites(mesh));
+    EXPECT_TRUE(check.valid) << check.message;
+  }
+  const double stretch_ended = cyl::measure_distortion(mesh, ended.map).symmetric_stretch;
+  const double stretch_full = cyl::measure_distortion(mesh, full.map).symmetric_stretch;
+  EXPECT_LT(stretch_ended, stretch_full * (1 + 2e-4));
 }
 
 TEST(GlobalStretchOptimizer, FinalSweepsRevisitOnlyWhereTheLastOneGained)

@@ -64,6 +64,17 @@ struct Progressive_options
   /// benchmark/compare_tool_builds.sh.
   int global_vertex_limit = 8000;
   std::vector<int> global_level_steps{48, 16, 8};
+  /// A level of the cascade with at least `cascade_end_vertices` vertices that converges
+  /// within this fraction of its steps ends it; one that converges later hands over to
+  /// the finest level. Smooth tubes converge in 2 to 5 of the 2000-vertex level's 48
+  /// steps, and the finer levels then gain 0.0001 to 0.013 % of stretch for half the run
+  /// (the 8000-vertex factorization of a wide tube takes 60 ms); real scans run out of
+  /// steps on every level (the armadillo) or converge late (the dragon, 40 of 48), and
+  /// the finer levels then still gain 0.2 to 1 %. A coarser level does not resolve the
+  /// shape: a knot's 75-vertex level converges in a few steps too, and ending there left
+  /// its stretch 0.2 % above that of the whole cascade.
+  double cascade_end_fraction = 0.25;
+  int cascade_end_vertices = 1000;
   /// Newton steps per factorization of the global optimizer: its steps converge only
   /// linearly on real scans, and 48 steps on 12 factorizations end as low as 30 on 30
   /// (within 0.02 % of the stretch on every tube of benchmark/compare_tool_builds.sh)
@@ -121,10 +132,11 @@ struct Progressive_statistics
   /// rounds of the global optimizer
   std::vector<double> heights;
   int global_rounds = 0;
-  /// the active vertices of each run of the global optimizer's cascade, in order, and
-  /// whether it converged before its last step
+  /// the active vertices of each run of the global optimizer's cascade, in order, whether
+  /// it converged before its last step, and its Newton steps (over all its rounds)
   std::vector<int> cascade_vertices;
   std::vector<bool> cascade_converged;
+  std::vector<int> cascade_iterations;
   /// the vertices each final sweep visited
   std::vector<std::size_t> final_sweep_visits;
 };
@@ -221,11 +233,7 @@ public:
         height_settled = true;
       }
       while(level < levels && active > cascade_level_vertices(level))
-      {
-        const bool converged = optimize_cascade_level(m_options.max_fine_height_rounds, level);
-        // a level that converged before its last step leaves nothing for the ones between
-        level = converged ? std::max(level + 1, levels - 1) : level + 1;
-      }
+        level = next_cascade_level(level, optimize_cascade_level(m_options.max_fine_height_rounds, level));
       if(m_options.verify_each_split && !verify(message))
         return ERROR_NO_1_TO_1_MAPPING;
       // every 1024 splits, as the last split of the batch
@@ -518,7 +526,23 @@ private:
     const bool converged = optimize_globally(rounds, m_options.global_level_steps[k]);
     m_statistics.cascade_vertices.push_back(static_cast<int>(m_replay->number_of_active_vertices()));
     m_statistics.cascade_converged.push_back(converged);
+    m_statistics.cascade_iterations.push_back(m_statistics.global_iterations);
     return converged;
+  }
+
+  /// The level of the cascade after level `k` (`levels`: none): a level that converged
+  /// early leaves nothing for the finer ones, one that converged late nothing for those
+  /// between it and the finest.
+  std::size_t next_cascade_level(std::size_t k, bool converged) const
+  {
+    const std::size_t levels = m_options.global_level_steps.size();
+    if(!converged)
+      return k + 1;
+    const int steps = std::min(m_options.global_level_steps[k], m_options.max_global_iterations);
+    if(m_statistics.cascade_vertices.back() >= m_options.cascade_end_vertices &&
+       m_statistics.cascade_iterations.back() <= m_options.cascade_end_fraction * steps)
+      return levels;
+    return std::max(k + 1, levels - 1);
   }
 
   /// The number of vertices past which level `k` of the global optimizer's cascade runs.
