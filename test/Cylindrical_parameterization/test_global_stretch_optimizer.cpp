@@ -58,6 +58,13 @@ cyl::Tube_mesh tube_arrays(SMP::Tube_shape shape, int n_around, int n_along)
   return mesh;
 }
 
+/// A generated tube of about `faces` faces, at the generators' resolution for that count.
+cyl::Tube_mesh tube_of_about(SMP::Tube_shape shape, int faces)
+{
+  const auto resolution = SMP::tube_resolution(shape, faces);
+  return tube_arrays(shape, resolution.first, resolution.second);
+}
+
 /// A map as the optimizer holds it: wrapped u, v, and offsets per face corner.
 struct State
 {
@@ -285,8 +292,7 @@ TEST(GlobalStretchOptimizer, EveryIterateIsValidAndLower)
     for(cyl::Global_step_matrix matrix :
         {cyl::Global_step_matrix::Projected_newton, cyl::Global_step_matrix::Slim, cyl::Global_step_matrix::Adaptive})
     {
-      const auto resolution = SMP::tube_resolution(c.first, 2000);
-      const cyl::Tube_mesh mesh = tube_arrays(c.first, resolution.first, resolution.second);
+      const cyl::Tube_mesh mesh = tube_of_about(c.first, 2000);
       const double height = c.second > 0 ? c.second : cyl::conformal_height(mesh);
       const std::string what = std::string(SMP::tube_shape_name(c.first)) + ", matrix " + std::to_string(int(matrix));
       const State start = harmonic_state(mesh, height);
@@ -321,8 +327,7 @@ TEST(GlobalStretchOptimizer, EveryIterateIsValidAndLower)
 // factorizations with a new factor each step.
 TEST(GlobalStretchOptimizer, StepsWithAnOlderFactorDescendOnFewerFactorizations)
 {
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 3000);
   const double height = 3.0; // too short for the knot: a strongly distorted start
   const State start = harmonic_state(mesh, height);
   auto run = [&](int steps_per_factorization, int iterations, State& s) {
@@ -392,8 +397,7 @@ TEST(GlobalStretchOptimizer, RunsOnACoarseLevelOfTheSplits)
 {
   // With a low vertex limit the optimizer runs on the active faces of an intermediate
   // level of the progressive mesh, then the splits and sweeps go on.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 3000);
   const double height = cyl::conformal_height(mesh);
   cyl::Progressive_options options;
   options.global_vertex_limit = 300;
@@ -416,8 +420,7 @@ TEST(GlobalStretchOptimizer, CascadeRunsFromCoarseToFineAndSkipsToTheFinestOnceS
   // With a limit of 300 vertices the cascade's levels start past 75, 150 and 300
   // vertices (too coarse to end the cascade early); a level that converged before its
   // last step hands over to the finest.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 3000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 3000);
   const double height = cyl::conformal_height(mesh);
   for(const std::vector<int>& steps : {std::vector<int>{48, 16, 8}, std::vector<int>{2, 2, 2}, std::vector<int>{48}})
   {
@@ -464,8 +467,7 @@ TEST(GlobalStretchOptimizer, CascadeEndsOnALevelThatConvergedEarlyForAlmostNoStr
   // A limit of 4000 vertices puts the levels past 1000, 2000 and 4000 vertices, and the
   // 3000-vertex knot is smaller than the last: without the early end, the optimizer runs
   // on the final mesh.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 6000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 6000);
   const double height = cyl::conformal_height(mesh);
   cyl::Progressive_options options;
   options.global_vertex_limit = 4000;
@@ -494,8 +496,7 @@ TEST(GlobalStretchOptimizer, FinalSweepsRevisitOnlyWhereTheLastOneGained)
   // 10k vertices: past the cascade's last level, so the final sweeps run (four of them,
   // with no tolerance); the first visits every vertex, the later ones a part, and the
   // map stays valid.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Bent, 20000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Bent, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Bent, 20000);
   cyl::Progressive_options options;
   options.final_tolerance = 0;
   options.max_final_sweeps = 4;
@@ -516,8 +517,7 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
   // The input's conformal modulus, solved while the progressive mesh is built (on a
   // second thread when there is one), is the same number as solved alone, and so is
   // the map; on one thread it is a phase of its own.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Spring, 3000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Spring, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Spring, 3000);
   const double modulus = cyl::conformal_height(mesh);
   std::vector<cyl::Cylindrical_map> maps;
   for(int threads : {1, 2})
@@ -622,8 +622,7 @@ TEST(ProgressiveSplits, BatchesOfDisjointRegionsGiveTheMapOfOneSplitAtATime)
   // parallel (or in order, on one thread, after the later ones' topology changed): the
   // batches must be independent, checked on a replay of their own, the map must be that
   // of one split at a time, bit for bit, and the batches must be real.
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 40000);
-  const cyl::Tube_mesh mesh = tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second);
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 40000);
   const double height = cyl::conformal_height(mesh);
   const auto run_with = [&](int batch_limit, int threads) {
     cyl::Progressive_options options;
@@ -699,12 +698,10 @@ TEST(ProgressiveSplits, ClaimedBatchesAreIndependentWhereverTheyStart)
   for(const auto& tube : {std::make_pair(SMP::Tube_shape::Knot, 600), std::make_pair(SMP::Tube_shape::Spring, 800),
                           std::make_pair(SMP::Tube_shape::Bent, 3200)})
   {
-    const auto resolution = SMP::tube_resolution(tube.first, tube.second);
-    followed_at_once += check_batches_from(tube_arrays(tube.first, resolution.first, resolution.second), 1, longest);
+    followed_at_once += check_batches_from(tube_of_about(tube.first, tube.second), 1, longest);
   }
   EXPECT_GT(followed_at_once, 0u);
-  const auto resolution = SMP::tube_resolution(SMP::Tube_shape::Knot, 40000);
-  check_batches_from(tube_arrays(SMP::Tube_shape::Knot, resolution.first, resolution.second), 61, longest);
+  check_batches_from(tube_of_about(SMP::Tube_shape::Knot, 40000), 61, longest);
   EXPECT_GE(longest, 16u);
 }
 
