@@ -233,7 +233,10 @@ public:
         height_settled = true;
       }
       while(level < levels && active > cascade_level_vertices(level))
-        level = next_cascade_level(level, optimize_cascade_level(m_options.max_fine_height_rounds, level));
+      {
+        optimize_cascade_level(m_options.max_fine_height_rounds, level);
+        level = next_cascade_level(level);
+      }
       if(m_options.verify_each_split && !verify(message))
         return ERROR_NO_1_TO_1_MAPPING;
       // every 1024 splits, as the last split of the batch
@@ -520,23 +523,23 @@ private:
     return change;
   }
 
-  /// The global optimizer with the steps of level `k` of its cascade, on the active mesh.
-  bool optimize_cascade_level(int rounds, std::size_t k)
+  /// The global optimizer with the steps of level `k` of its cascade, on the active mesh;
+  /// the run is recorded in the statistics.
+  void optimize_cascade_level(int rounds, std::size_t k)
   {
     const bool converged = optimize_globally(rounds, m_options.global_level_steps[k]);
     m_statistics.cascade_vertices.push_back(static_cast<int>(m_replay->number_of_active_vertices()));
     m_statistics.cascade_converged.push_back(converged);
     m_statistics.cascade_iterations.push_back(m_statistics.global_iterations);
-    return converged;
   }
 
-  /// The level of the cascade after level `k` (`levels`: none): a level that converged
-  /// early leaves nothing for the finer ones, one that converged late nothing for those
-  /// between it and the finest.
-  std::size_t next_cascade_level(std::size_t k, bool converged) const
+  /// The level of the cascade after level `k`, from the record of its run (`levels`:
+  /// none): a level that converged early leaves nothing for the finer ones, one that
+  /// converged late nothing for those between it and the finest.
+  std::size_t next_cascade_level(std::size_t k) const
   {
     const std::size_t levels = m_options.global_level_steps.size();
-    if(!converged)
+    if(!m_statistics.cascade_converged.back())
       return k + 1;
     const int steps = std::min(m_options.global_level_steps[k], m_options.max_global_iterations);
     if(m_statistics.cascade_vertices.back() >= m_options.cascade_end_vertices &&
