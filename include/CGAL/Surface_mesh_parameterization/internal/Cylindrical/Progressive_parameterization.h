@@ -257,7 +257,7 @@ public:
       sweeps = std::min(sweeps, 1);
     }
     double energy = total_energy();
-    m_stars.build(*m_replay, m_mesh.number_of_vertices()); // the mesh is complete: its stars stay
+    m_stars.build(*m_replay, m_mesh.number_of_vertices(), m_loop); // the mesh is complete: its stars stay
     for(int sweep = 0; sweep < sweeps; ++sweep)
     {
       // with the height free, a sweep after h moved by more than the tolerance is not the last
@@ -416,7 +416,7 @@ private:
   /// One pass over all active vertices; returns the energy decrease.
   double global_pass()
   {
-    m_stars.build(*m_replay, m_mesh.number_of_vertices());
+    m_stars.build(*m_replay, m_mesh.number_of_vertices(), m_loop);
     return sweep_stars();
   }
 

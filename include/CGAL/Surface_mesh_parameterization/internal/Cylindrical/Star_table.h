@@ -6,8 +6,10 @@
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_STAR_TABLE_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_STAR_TABLE_H
 
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parallel_loop.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -41,27 +43,56 @@ class Star_table
 {
 public:
   /// The stars of the active vertices of `replay` (inactive vertices get empty stars),
-  /// and their colour classes, each in increasing vertex order.
-  void build(const Progressive_mesh_replay& replay, int number_of_vertices)
+  /// and their colour classes, each in increasing vertex order. The stars are found on
+  /// the threads of `loop`, a block of vertices at a time; the table is the same for any
+  /// number of threads.
+  void build(const Progressive_mesh_replay& replay, int number_of_vertices, const Parallel_loop& loop)
   {
-    m_first_neighbor.assign(1, 0);
-    m_first_face.assign(1, 0);
-    m_neighbors.clear();
-    m_faces.clear();
+    const std::size_t blocks = (static_cast<std::size_t>(number_of_vertices) + block_size - 1) / block_size;
+    m_blocks.resize(blocks);
+    m_scratch.resize(loop.slots());
     m_closed.assign(number_of_vertices, 0);
+    m_first_neighbor.assign(number_of_vertices + 1, 0);
+    m_first_face.assign(number_of_vertices + 1, 0);
+    // each block's stars in its own arrays; a vertex's counts at its end in the firsts
+    loop.run(blocks, [&](std::size_t b, int slot) {
+      Block& block = m_blocks[b];
+      block.neighbors.clear();
+      block.faces.clear();
+      Slot_scratch& scratch = m_scratch[slot];
+      const int end = static_cast<int>(std::min<std::size_t>(number_of_vertices, (b + 1) * block_size));
+      for(int v = static_cast<int>(b * block_size); v < end; ++v)
+      {
+        if(!replay.is_active_vertex(v))
+          continue;
+        replay.ordered_star(v, scratch.star, scratch.arrays);
+        block.neighbors.insert(block.neighbors.end(), scratch.star.neighbors.begin(), scratch.star.neighbors.end());
+        block.faces.insert(block.faces.end(), scratch.star.faces.begin(), scratch.star.faces.end());
+        m_first_neighbor[v + 1] = static_cast<int>(scratch.star.neighbors.size());
+        m_first_face[v + 1] = static_cast<int>(scratch.star.faces.size());
+        m_closed[v] = scratch.star.closed;
+      }
+    }, 2);
     for(int v = 0; v < number_of_vertices; ++v)
     {
-      if(replay.is_active_vertex(v))
-      {
-        replay.ordered_star(v, m_scratch);
-        m_neighbors.insert(m_neighbors.end(), m_scratch.neighbors.begin(), m_scratch.neighbors.end());
-        m_faces.insert(m_faces.end(), m_scratch.faces.begin(), m_scratch.faces.end());
-        m_closed[v] = m_scratch.closed;
-      }
-      m_first_neighbor.push_back(static_cast<int>(m_neighbors.size()));
-      m_first_face.push_back(static_cast<int>(m_faces.size()));
+      m_first_neighbor[v + 1] += m_first_neighbor[v];
+      m_first_face[v + 1] += m_first_face[v];
     }
+    m_neighbors.resize(m_first_neighbor.back());
+    m_faces.resize(m_first_face.back());
+    loop.run(blocks, [&](std::size_t b, int) {
+      const Block& block = m_blocks[b];
+      const int first = static_cast<int>(b * block_size);
+      std::copy(block.neighbors.begin(), block.neighbors.end(), m_neighbors.begin() + m_first_neighbor[first]);
+      std::copy(block.faces.begin(), block.faces.end(), m_faces.begin() + m_first_face[first]);
+    }, 2);
     colour(number_of_vertices);
+  }
+
+  /// The same on the calling thread.
+  void build(const Progressive_mesh_replay& replay, int number_of_vertices)
+  {
+    build(replay, number_of_vertices, Parallel_loop(1));
   }
 
   Star_view star(int v) const
@@ -106,10 +137,22 @@ private:
     }
   }
 
+  static constexpr std::size_t block_size = 4096;
+  struct Block
+  {
+    std::vector<int> neighbors, faces;
+  };
+  struct Slot_scratch
+  {
+    Vertex_star star;
+    Star_scratch arrays;
+  };
+
   std::vector<int> m_first_neighbor, m_first_face, m_neighbors, m_faces;
   std::vector<char> m_closed;
   std::vector<std::vector<int>> m_classes;
-  Vertex_star m_scratch;
+  std::vector<Block> m_blocks;          // of the build under way
+  std::vector<Slot_scratch> m_scratch;  // one per thread of the build
 };
 
 } // namespace Cylindrical
