@@ -879,12 +879,19 @@ private:
     return triangle_area_3(m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]);
   }
 
+  /// The area of the active faces, summed in face order; kept for the level it was summed
+  /// on (a level is known by its face count, which every split raises): the passes and
+  /// the height ask for it again and again on the complete mesh.
   double active_surface_area() const
   {
+    if(m_area_level_faces == m_replay->number_of_active_faces())
+      return m_area_of_level;
     double area = 0;
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
       if(m_replay->is_active_face(static_cast<int>(f)))
         area += face_area(static_cast<int>(f));
+    m_area_level_faces = m_replay->number_of_active_faces();
+    m_area_of_level = area;
     return area;
   }
 
@@ -991,6 +998,8 @@ private:
   Progressive_options m_options;
   Progressive_statistics m_statistics;
   double m_height = 1, m_area = 1, m_scale = 1;
+  mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
+  mutable double m_area_of_level = 0;
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
