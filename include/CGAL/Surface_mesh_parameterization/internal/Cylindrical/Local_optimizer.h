@@ -40,6 +40,10 @@ struct Local_optimizer_options
   int max_iterations = 20;         ///< accepted steps at most
   double relative_tolerance = 1e-10; ///< stop after a step that decreases the energy by less than this fraction
   int max_backtracking = 40;       ///< step halvings at most in one line search
+  /// near the minimum, one last Newton step on the strength of the gradient (see
+  /// `Local_optimizer`); without it the position converges to the square root of the
+  /// precision only, which is enough for a vertex that moves again later
+  bool final_newton_step = true;
 };
 
 /// How `Local_optimizer::optimize` stopped.
@@ -76,7 +80,8 @@ struct Local_optimization_result
 /// or the start is returned instead. Near the minimum, where the energy no longer
 /// resolves the decrease, one last Newton step is taken on the strength of the gradient,
 /// so that the position converges to the precision of the coordinates rather than to its
-/// square root. An open fan (boundary vertex) keeps the `y` of its start: only `x` moves.
+/// square root (`Local_optimizer_options::final_newton_step`). An open fan (boundary
+/// vertex) keeps the `y` of its start: only `x` moves.
 ///
 /// Coordinates are taken relative to the start point, so the accuracy depends on the
 /// size of the ring, not on its position on the unrolled cylinder.
@@ -129,7 +134,10 @@ public:
       // Below this the energy cannot tell a step from no step (it is quadratic in the
       // distance to the minimum, which is then about sqrt(precision) times the ring size).
       const bool at_noise_level = -slope <= 64 * eps * e;
-      if(at_noise_level && !pure_newton) { result.status = LOCAL_OPTIMIZATION_CONVERGED; break; }
+      if(at_noise_level && (!pure_newton || !m_options.final_newton_step)) {
+        result.status = LOCAL_OPTIMIZATION_CONVERGED;
+        break;
+      }
 
       // The largest step keeping every face positive (D is affine along the line).
       double t_max = std::numeric_limits<double>::infinity();

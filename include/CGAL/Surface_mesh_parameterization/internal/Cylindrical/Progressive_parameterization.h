@@ -375,11 +375,26 @@ private:
       add(star.faces.back(), star.neighbors.back());
   }
 
+  /// The local optimizations of a split stop at a relative decrease of 1e-4 and without
+  /// the last Newton step at the noise level of the energy: the later splits, passes and
+  /// sweeps move these vertices again, and only the final sweeps need a position converged
+  /// to the precision of its coordinates. (52k-face armadillo, one core: 0.60 to 0.57 s;
+  /// the stretch within 0.03 % on every tube of benchmark/compare_tool_builds.sh and the
+  /// punched scans of CGAL's data set.)
+  static Local_optimizer_options settling_optimizer_options()
+  {
+    Local_optimizer_options options;
+    options.relative_tolerance = 1e-4;
+    options.final_newton_step = false;
+    return options;
+  }
+
   /// What one optimization of a vertex, or one split, needs for itself: one per thread.
   struct Vertex_workspace
   {
     Lifted_ring ring;
-    Local_optimizer optimizer;
+    Local_optimizer optimizer;                            // of the passes and sweeps
+    Local_optimizer settling{settling_optimizer_options()}; // of the splits
     Star_kernel kernel;
     Vertex_star star, new_vertex_star;
     Star_scratch scratch;
@@ -390,13 +405,14 @@ private:
   /// own (u, v) and corner offsets, and reads only its star's: vertices of no common
   /// face can be optimized at the same time. `scale`: of the energy (surface_scale).
   template <class Star>
-  double optimize_vertex_in(int vertex, const Star& star, double scale, Vertex_workspace& w)
+  double optimize_vertex_in(int vertex, const Star& star, double scale, Vertex_workspace& w,
+                            Local_optimizer& optimizer)
   {
     if(star.faces.empty())
       return 0;
     lift_ring(vertex, star, scale, w.ring);
     const Vec2 start{0.0, m_v[vertex]};
-    const Local_optimization_result r = w.optimizer.optimize(w.ring, start);
+    const Local_optimization_result r = optimizer.optimize(w.ring, start);
     if(!(r.energy_after < r.energy_before) || r.point == start)
       return 0;
     const double v = (m_mesh.boundary[vertex] == INTERIOR) ? r.point[1] : m_v[vertex];
@@ -407,10 +423,10 @@ private:
     return r.energy_before - r.energy_after;
   }
 
-  void optimize_vertex(int vertex, double scale, Vertex_workspace& w)
+  void optimize_vertex(int vertex, double scale, Vertex_workspace& w, Local_optimizer& optimizer)
   {
     m_replay->ordered_star(vertex, w.star, w.scratch);
-    optimize_vertex_in(vertex, w.star, scale, w);
+    optimize_vertex_in(vertex, w.star, scale, w, optimizer);
   }
 
   /// One pass over all active vertices; returns the energy decrease.
@@ -433,7 +449,8 @@ private:
       m_loop.run(vertices.size(), [&](std::size_t i, int slot) {
         const int vertex = vertices[i];
         if(visit == nullptr || (*visit)[vertex])
-          m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_scale, m_workspaces[slot]);
+          m_decrease[vertex] = optimize_vertex_in(vertex, m_stars.star(vertex), m_scale, m_workspaces[slot],
+                                                  m_workspaces[slot].optimizer);
       });
     double decrease = 0;
     for(double d : m_decrease)
@@ -833,10 +850,10 @@ private:
     const Error_code code = place_split_vertex(s, scale, w, exact, message);
     if(code != OK)
       return code;
-    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w);
+    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w, w.settling);
     for(int n : w.new_vertex_star.neighbors)
-      optimize_vertex(n, scale, w);
-    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w);
+      optimize_vertex(n, scale, w, w.settling);
+    optimize_vertex_in(s.removed, w.new_vertex_star, scale, w, w.settling);
     return OK;
   }
 
