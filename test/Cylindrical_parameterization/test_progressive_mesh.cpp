@@ -512,38 +512,45 @@ TEST(ProgressiveMesh, LowerBoundKeysGiveTheSequenceOfExactKeys)
 
 // The table of stars the parallel passes read: each active vertex's star as the replay
 // gives it, each active vertex in exactly one colour class, classes in vertex order, and
-// no two vertices of a class neighbours (checked on the stars of the replay itself).
+// no two vertices of a class neighbours (checked on the stars of the replay itself); the
+// same whether the stars are found on one thread or, a block of 4096 vertices at a time,
+// on two (the mesh has three blocks).
 TEST(StarTable, ColourClassesHoldNoNeighboursAndEveryStarIsTheReplays)
 {
-  Tube_mesh m = make_tube(24, 30, 0.2, 0.02, true, 31);
-  random_flips(m, 400, 32);
+  Tube_mesh m = make_tube(60, 150, 0.2, 0.02, true, 31);
+  random_flips(m, 4000, 32);
   const Cyl::Progressive_mesh pm = Cyl::build_progressive_mesh(m);
   Cyl::Progressive_mesh_replay replay(pm);
   const int n = m.number_of_vertices();
+  ASSERT_GT(n, 2 * 4096);
   for(std::size_t level : {pm.splits.size() / 3, pm.splits.size()})
   {
     while(replay.next_split_index() < level) replay.apply_next_split();
-    Cyl::Star_table table;
-    table.build(replay, n);
-    std::vector<int> class_of(n, -1);
-    for(std::size_t c = 0; c < table.colour_classes().size(); ++c) {
-      const std::vector<int>& members = table.colour_classes()[c];
-      EXPECT_FALSE(members.empty()) << "class " << c;
-      EXPECT_TRUE(std::is_sorted(members.begin(), members.end())) << "class " << c;
-      for(int v : members) {
-        ASSERT_EQ(class_of[v], -1) << "vertex " << v << " in two classes";
-        class_of[v] = static_cast<int>(c);
+    for(int threads : {1, 2})
+    {
+      Cyl::Star_table table;
+      table.build(replay, n, Cyl::Parallel_loop(threads));
+      std::vector<int> class_of(n, -1);
+      for(std::size_t c = 0; c < table.colour_classes().size(); ++c) {
+        const std::vector<int>& members = table.colour_classes()[c];
+        EXPECT_FALSE(members.empty()) << "class " << c;
+        EXPECT_TRUE(std::is_sorted(members.begin(), members.end())) << "class " << c;
+        for(int v : members) {
+          ASSERT_EQ(class_of[v], -1) << "vertex " << v << " in two classes";
+          class_of[v] = static_cast<int>(c);
+        }
       }
-    }
-    for(int v = 0; v < n; ++v) {
-      const Cyl::Vertex_star expected = replay.ordered_star(v);
-      const Cyl::Star_view s = table.star(v);
-      EXPECT_EQ(std::vector<int>(s.neighbors.begin(), s.neighbors.end()), expected.neighbors) << "vertex " << v;
-      EXPECT_EQ(std::vector<int>(s.faces.begin(), s.faces.end()), expected.faces) << "vertex " << v;
-      if(!expected.faces.empty()) EXPECT_EQ(s.closed, expected.closed) << "vertex " << v;
-      EXPECT_EQ(class_of[v] >= 0, replay.is_active_vertex(v)) << "vertex " << v;
-      for(int w : expected.neighbors)
-        EXPECT_NE(class_of[v], class_of[w]) << "neighbours " << v << " and " << w << " share a colour";
+      for(int v = 0; v < n; ++v) {
+        const Cyl::Vertex_star expected = replay.ordered_star(v);
+        const Cyl::Star_view s = table.star(v);
+        ASSERT_EQ(std::vector<int>(s.neighbors.begin(), s.neighbors.end()), expected.neighbors)
+          << "vertex " << v << ", " << threads << " threads";
+        ASSERT_EQ(std::vector<int>(s.faces.begin(), s.faces.end()), expected.faces) << "vertex " << v;
+        if(!expected.faces.empty()) EXPECT_EQ(s.closed, expected.closed) << "vertex " << v;
+        EXPECT_EQ(class_of[v] >= 0, replay.is_active_vertex(v)) << "vertex " << v;
+        for(int w : expected.neighbors)
+          EXPECT_NE(class_of[v], class_of[w]) << "neighbours " << v << " and " << w << " share a colour";
+      }
     }
   }
 }

@@ -89,12 +89,6 @@ public:
     colour(number_of_vertices);
   }
 
-  /// The same on the calling thread.
-  void build(const Progressive_mesh_replay& replay, int number_of_vertices)
-  {
-    build(replay, number_of_vertices, Parallel_loop(1));
-  }
-
   Star_view star(int v) const
   {
     Star_view s;
