@@ -9,8 +9,9 @@
 // Subdivision_method_3): armadillo with K = 2 is the 829k-face input of benchmark/README.md.
 // --threads goes to the tool; pin the whole run with taskset for a one-core row.
 // --baseline-tool: another build of the tool (say, of an older commit) run on the same
-// file right after each of this build's runs, its rows marked "(base)", for a side-by-side
-// comparison on one machine in one run. --keep-input keeps the generated file in /tmp.
+// file next to each of this build's runs (after it on even repeats, before it on odd
+// ones), its rows marked "(base)", for a side-by-side comparison on one machine in one
+// run. --keep-input keeps the generated file in /tmp.
 #include "Punched_scans.h"
 #include "Tool_run.h"
 
@@ -97,7 +98,13 @@ int main(int argc, char** argv)
     CGAL::IO::write_polygon_mesh(input, mesh, CGAL::parameters::stream_precision(17));
     for(int r = 0; r < repeat; ++r)
       for(const char* method : {"harmonic", "progressive"})
-        for(const std::string& tool : {std::string(CYLINDRICAL_TOOL_PATH), baseline_tool})
+      {
+        // The first of two runs in a row is the slower one (at 832k faces the linear map's
+        // solve by 0.4 s of 2 s), so the odd repeats run the baseline first.
+        std::vector<std::string> tools = {CYLINDRICAL_TOOL_PATH, baseline_tool};
+        if(r % 2 == 1)
+          std::swap(tools[0], tools[1]);
+        for(const std::string& tool : tools)
         {
           if(tool.empty())
             continue;
@@ -118,6 +125,7 @@ int main(int argc, char** argv)
                       run.wall_seconds, run.peak_megabytes, run.number("symmetric_stretch"), run.number("l2_stretch"));
           std::fflush(stdout);
         }
+      }
     if(!keep_input)
       std::remove(input.c_str());
     std::remove((input + "_cyl.obj").c_str());
