@@ -90,6 +90,44 @@ TEST(OptimalHeight, ClosedFormIsTheMeasuredStretchOfTheRescaledMap)
   EXPECT_NEAR(model.stretch(best), std::sqrt(model.p() * model.q()) / pi, 1e-12 * at_best);
 }
 
+// The progressive method sums the faces a block at a time, then the blocks: the sum of
+// the models of two halves of the faces is the model of them all, and a half with a
+// flipped face makes the sum invalid.
+TEST(OptimalHeight, ModelsOfPartsAddUpToTheModelOfTheWhole)
+{
+  Mesh sm;
+  SMP::make_tube(SMP::Tube_shape::Bow, 2000, sm);
+  CI::Tube_mesh_view<Mesh> view(sm, get(CGAL::vertex_point, sm));
+  view.label_boundaries(SMP::first_boundary_halfedge(sm));
+  const CI::Tube_mesh& mesh = view.mesh();
+  CI::Cylindrical_map map;
+  ASSERT_EQ(CI::harmonic_cylindrical_map(mesh, CI::corner_opposites(mesh), SMP::Cylindrical_weights::Mean_value, 0.0,
+                                         map, [](const char*) {}),
+            SMP::OK);
+  const CI::Height_stretch_model whole = height_model(mesh, map);
+  const double area = CI::surface_area(mesh);
+  CI::Height_stretch_model even(map.height, area), odd(map.height, area);
+  for(int f = 0; f < mesh.number_of_faces(); ++f)
+  {
+    const auto p = CI::unrolled_face(mesh, map, f);
+    const CI::Triangle& t = mesh.faces[f];
+    (f % 2 == 0 ? even : odd).add_face(p[0], p[1], p[2], mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  }
+  CI::Height_stretch_model sum(map.height, area);
+  sum.add(even);
+  sum.add(odd);
+  ASSERT_TRUE(sum.valid());
+  EXPECT_NEAR(sum.p(), whole.p(), 1e-12 * whole.p());
+  EXPECT_NEAR(sum.q(), whole.q(), 1e-12 * whole.q());
+  EXPECT_NEAR(sum.best_height(), whole.best_height(), 1e-12 * whole.best_height());
+
+  CI::Height_stretch_model flipped(map.height, area);
+  const CI::Vec3 q0{{0, 0, 0}}, q1{{1, 0, 0}}, q2{{0, 1, 0}};
+  EXPECT_FALSE(flipped.add_face({{0, 0}}, {{0, 1}}, {{1, 0}}, q0, q1, q2));
+  sum.add(flipped);
+  EXPECT_FALSE(sum.valid());
+}
+
 TEST(OptimalHeight, FlippedFaceMakesTheModelInvalid)
 {
   CI::Height_stretch_model model(1.0, 1.0);

@@ -58,6 +58,14 @@ public:
     return true;
   }
 
+  /// Adds the faces of `other` (a model of the same height and surface area).
+  void add(const Height_stretch_model& other)
+  {
+    m_p += other.m_p;
+    m_q += other.m_q;
+    m_valid = m_valid && other.m_valid;
+  }
+
   /// every face added was positively oriented and finite
   bool valid() const { return m_valid && m_p > 0 && m_q > 0; }
 

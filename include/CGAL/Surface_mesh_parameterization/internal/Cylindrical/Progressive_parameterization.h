@@ -572,20 +572,34 @@ private:
     return static_cast<std::size_t>(m_options.global_vertex_limit) >> finer;
   }
 
-  /// The exact minimizer of the stretch of the current map (active faces) over h.
+  /// The exact minimizer of the stretch of the current map (active faces) over h. The
+  /// faces are summed a block of them at a time on the loop's threads, then the blocks in
+  /// order, so the height is the same for any number of threads (the final sweeps of an
+  /// 832k-face map ask for it 10 times: 0.5 s in all on one thread).
   double active_best_height()
   {
     m_area = active_surface_area();
+    const std::size_t faces = m_mesh.faces.size();
+    const std::size_t blocks = (faces + height_block_size - 1) / height_block_size;
+    m_height_blocks.assign(blocks, Height_stretch_model(m_height, m_area));
+    m_loop.run(blocks, [&](std::size_t b, int) {
+      Height_stretch_model& model = m_height_blocks[b];
+      const std::size_t end = std::min(faces, (b + 1) * height_block_size);
+      for(std::size_t f = b * height_block_size; f < end; ++f)
+      {
+        if(!m_replay->is_active_face(static_cast<int>(f)))
+          continue;
+        const Triangle& t = m_replay->face(static_cast<int>(f));
+        const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
+        if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
+          return;
+      }
+    }, 2);
     Height_stretch_model model(m_height, m_area);
-    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
-    {
-      if(!m_replay->is_active_face(static_cast<int>(f)))
-        continue;
-      const Triangle& t = m_replay->face(static_cast<int>(f));
-      const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-      if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
-        return m_height; // not expected (the map is fold-free); keep the height
-    }
+    for(const Height_stretch_model& block : m_height_blocks)
+      model.add(block);
+    if(!model.valid())
+      return m_height; // not expected (the map is fold-free); keep the height
     const double h = model.best_height();
     return (h > 0 && std::isfinite(h)) ? h : m_height;
   }
@@ -1016,6 +1030,8 @@ private:
   Progressive_statistics m_statistics;
   double m_height = 1, m_area = 1, m_scale = 1;
   mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
+  static constexpr std::size_t height_block_size = 16384; // faces summed on one thread
+  std::vector<Height_stretch_model> m_height_blocks;      // of active_best_height
   mutable double m_area_of_level = 0;
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
