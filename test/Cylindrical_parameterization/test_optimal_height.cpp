@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -60,20 +61,35 @@ CI::Cylindrical_map rescaled(const CI::Cylindrical_map& map, double height)
   return r;
 }
 
+// The linear map of a bent tube at its conformal height, a map that is not optimal at any h.
+struct Linear_map_of_bow
+{
+  Mesh sm;
+  std::unique_ptr<CI::Tube_mesh_view<Mesh>> view;
+  CI::Cylindrical_map map;
+  SMP::Error_code code = SMP::OK;
+  const CI::Tube_mesh& mesh() const { return view->mesh(); }
+};
+
+std::unique_ptr<Linear_map_of_bow> linear_map_of_bow()
+{
+  auto bow = std::make_unique<Linear_map_of_bow>();
+  SMP::make_tube(SMP::Tube_shape::Bow, 2000, bow->sm);
+  bow->view = std::make_unique<CI::Tube_mesh_view<Mesh>>(bow->sm, get(CGAL::vertex_point, bow->sm));
+  bow->view->label_boundaries(SMP::first_boundary_halfedge(bow->sm));
+  bow->code = CI::harmonic_cylindrical_map(bow->mesh(), CI::corner_opposites(bow->mesh()),
+                                           SMP::Cylindrical_weights::Mean_value, 0.0, bow->map, [](const char*) {});
+  return bow;
+}
+
 } // namespace
 
 TEST(OptimalHeight, ClosedFormIsTheMeasuredStretchOfTheRescaledMap)
 {
-  // the linear map of a bent tube at its conformal height, a map that is not optimal at any h
-  Mesh sm;
-  SMP::make_tube(SMP::Tube_shape::Bow, 2000, sm);
-  CI::Tube_mesh_view<Mesh> view(sm, get(CGAL::vertex_point, sm));
-  view.label_boundaries(SMP::first_boundary_halfedge(sm));
-  const CI::Tube_mesh& mesh = view.mesh();
-  CI::Cylindrical_map map;
-  ASSERT_EQ(CI::harmonic_cylindrical_map(mesh, CI::corner_opposites(mesh), SMP::Cylindrical_weights::Mean_value, 0.0,
-                                         map, [](const char*) {}),
-            SMP::OK);
+  const std::unique_ptr<Linear_map_of_bow> bow = linear_map_of_bow();
+  ASSERT_EQ(bow->code, SMP::OK);
+  const CI::Tube_mesh& mesh = bow->mesh();
+  const CI::Cylindrical_map& map = bow->map;
   const CI::Height_stretch_model model = height_model(mesh, map);
   ASSERT_TRUE(model.valid());
   for(double factor : {0.3, 0.7, 1.0, 1.9, 4.0})
@@ -95,15 +111,10 @@ TEST(OptimalHeight, ClosedFormIsTheMeasuredStretchOfTheRescaledMap)
 // flipped face makes the sum invalid.
 TEST(OptimalHeight, ModelsOfPartsAddUpToTheModelOfTheWhole)
 {
-  Mesh sm;
-  SMP::make_tube(SMP::Tube_shape::Bow, 2000, sm);
-  CI::Tube_mesh_view<Mesh> view(sm, get(CGAL::vertex_point, sm));
-  view.label_boundaries(SMP::first_boundary_halfedge(sm));
-  const CI::Tube_mesh& mesh = view.mesh();
-  CI::Cylindrical_map map;
-  ASSERT_EQ(CI::harmonic_cylindrical_map(mesh, CI::corner_opposites(mesh), SMP::Cylindrical_weights::Mean_value, 0.0,
-                                         map, [](const char*) {}),
-            SMP::OK);
+  const std::unique_ptr<Linear_map_of_bow> bow = linear_map_of_bow();
+  ASSERT_EQ(bow->code, SMP::OK);
+  const CI::Tube_mesh& mesh = bow->mesh();
+  const CI::Cylindrical_map& map = bow->map;
   const CI::Height_stretch_model whole = height_model(mesh, map);
   const double area = CI::surface_area(mesh);
   CI::Height_stretch_model even(map.height, area), odd(map.height, area);
