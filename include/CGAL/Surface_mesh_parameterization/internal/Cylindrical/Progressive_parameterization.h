@@ -1030,9 +1030,9 @@ private:
   Progressive_statistics m_statistics;
   double m_height = 1, m_area = 1, m_scale = 1;
   mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
+  mutable double m_area_of_level = 0;
   static constexpr std::size_t height_block_size = 16384; // faces summed on one thread
   std::vector<Height_stretch_model> m_height_blocks;      // of active_best_height
-  mutable double m_area_of_level = 0;
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
