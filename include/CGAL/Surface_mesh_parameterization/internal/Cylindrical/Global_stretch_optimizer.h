@@ -675,7 +675,7 @@ private:
         return std::numeric_limits<double>::infinity();
       const Face_jacobian_terms terms = face_jacobian_terms(m_frames[k], e1x, e1y, e2x, e2y);
       energy += terms.energy;
-      double g[4], h[16];
+      double g[4];
       face_energy_gradient(m_frames[k], terms, g);
       // to the corners: p1 -> e1, p2 -> e2, p0 -> -(e1 + e2)
       double g6[6] = {-(g[0] + g[2]), -(g[1] + g[3]), g[0], g[1], g[2], g[3]};
@@ -686,6 +686,7 @@ private:
           m_gradient[dofs[a]] += g6[a];
       if(!with_matrix)
         continue;
+      double h[16];
       face_newton_matrix(m_frames[k], terms, m_matrix_kind, h);
       // H6 = S H S' with S the 6x4 map of the corners to the edges
       double h6[6][6];

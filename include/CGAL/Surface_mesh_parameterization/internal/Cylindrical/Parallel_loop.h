@@ -68,6 +68,18 @@ public:
       body(i, 0);
   }
 
+  /// The number of blocks of `size` indices that cover `[0, n)`.
+  static std::size_t blocks(std::size_t n, std::size_t size) { return (n + size - 1) / size; }
+
+  /// `body(block, begin, end, slot)` for each block `[begin, end)` of `size` indices of
+  /// `[0, n)` (the last one shorter). The blocks do not depend on the number of threads,
+  /// so results kept per block and merged in block order are the same for any number.
+  template <class Body>
+  void run_blocks(std::size_t n, std::size_t size, const Body& body) const
+  {
+    run(blocks(n, size), [&](std::size_t b, int slot) { body(b, b * size, (std::min)(n, (b + 1) * size), slot); }, 2);
+  }
+
   /// `body(i, slot)` for every `i` in `[0, n)`, in parallel, while the calling thread
   /// runs `side()`, then joins the loop: a job that only reads what the loop reads.
   template <class Body, class Side>

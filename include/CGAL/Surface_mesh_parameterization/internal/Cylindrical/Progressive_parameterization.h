@@ -580,12 +580,10 @@ private:
   {
     m_area = active_surface_area();
     const std::size_t faces = m_mesh.faces.size();
-    const std::size_t blocks = (faces + height_block_size - 1) / height_block_size;
-    m_height_blocks.assign(blocks, Height_stretch_model(m_height, m_area));
-    m_loop.run(blocks, [&](std::size_t b, int) {
+    m_height_blocks.assign(Parallel_loop::blocks(faces, height_block_size), Height_stretch_model(m_height, m_area));
+    m_loop.run_blocks(faces, height_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
       Height_stretch_model& model = m_height_blocks[b];
-      const std::size_t end = std::min(faces, (b + 1) * height_block_size);
-      for(std::size_t f = b * height_block_size; f < end; ++f)
+      for(std::size_t f = begin; f < end; ++f)
       {
         if(!m_replay->is_active_face(static_cast<int>(f)))
           continue;
@@ -594,7 +592,7 @@ private:
         if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
           return;
       }
-    }, 2);
+    });
     Height_stretch_model model(m_height, m_area);
     for(const Height_stretch_model& block : m_height_blocks)
       model.add(block);

@@ -48,44 +48,42 @@ public:
   /// number of threads.
   void build(const Progressive_mesh_replay& replay, int number_of_vertices, const Parallel_loop& loop)
   {
-    const std::size_t blocks = (static_cast<std::size_t>(number_of_vertices) + block_size - 1) / block_size;
-    m_blocks.resize(blocks);
+    const std::size_t n = static_cast<std::size_t>(number_of_vertices);
+    m_blocks.resize(Parallel_loop::blocks(n, block_size));
     m_scratch.resize(loop.slots());
-    m_closed.assign(number_of_vertices, 0);
-    m_first_neighbor.assign(number_of_vertices + 1, 0);
-    m_first_face.assign(number_of_vertices + 1, 0);
+    m_closed.assign(n, 0);
+    m_first_neighbor.assign(n + 1, 0);
+    m_first_face.assign(n + 1, 0);
     // each block's stars in its own arrays; a vertex's counts at its end in the firsts
-    loop.run(blocks, [&](std::size_t b, int slot) {
+    loop.run_blocks(n, block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int slot) {
       Block& block = m_blocks[b];
       block.neighbors.clear();
       block.faces.clear();
       Slot_scratch& scratch = m_scratch[slot];
-      const int end = static_cast<int>(std::min<std::size_t>(number_of_vertices, (b + 1) * block_size));
-      for(int v = static_cast<int>(b * block_size); v < end; ++v)
+      for(std::size_t v = begin; v < end; ++v)
       {
-        if(!replay.is_active_vertex(v))
+        if(!replay.is_active_vertex(static_cast<int>(v)))
           continue;
-        replay.ordered_star(v, scratch.star, scratch.arrays);
+        replay.ordered_star(static_cast<int>(v), scratch.star, scratch.arrays);
         block.neighbors.insert(block.neighbors.end(), scratch.star.neighbors.begin(), scratch.star.neighbors.end());
         block.faces.insert(block.faces.end(), scratch.star.faces.begin(), scratch.star.faces.end());
         m_first_neighbor[v + 1] = static_cast<int>(scratch.star.neighbors.size());
         m_first_face[v + 1] = static_cast<int>(scratch.star.faces.size());
         m_closed[v] = scratch.star.closed;
       }
-    }, 2);
-    for(int v = 0; v < number_of_vertices; ++v)
+    });
+    for(std::size_t v = 0; v < n; ++v)
     {
       m_first_neighbor[v + 1] += m_first_neighbor[v];
       m_first_face[v + 1] += m_first_face[v];
     }
     m_neighbors.resize(m_first_neighbor.back());
     m_faces.resize(m_first_face.back());
-    loop.run(blocks, [&](std::size_t b, int) {
+    loop.run_blocks(n, block_size, [&](std::size_t b, std::size_t begin, std::size_t, int) {
       const Block& block = m_blocks[b];
-      const int first = static_cast<int>(b * block_size);
-      std::copy(block.neighbors.begin(), block.neighbors.end(), m_neighbors.begin() + m_first_neighbor[first]);
-      std::copy(block.faces.begin(), block.faces.end(), m_faces.begin() + m_first_face[first]);
-    }, 2);
+      std::copy(block.neighbors.begin(), block.neighbors.end(), m_neighbors.begin() + m_first_neighbor[begin]);
+      std::copy(block.faces.begin(), block.faces.end(), m_faces.begin() + m_first_face[begin]);
+    });
     colour(number_of_vertices);
   }
 
