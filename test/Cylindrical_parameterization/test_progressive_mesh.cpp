@@ -2,7 +2,10 @@
 // twisted and randomly flipped tubes, every state from the base to the input is a valid
 // tube (manifold stars, Euler characteristic 0, each boundary one loop of >= 3 vertices,
 // no interior edge joining two vertices of one boundary), the base is the 6-vertex prism,
-// the replay restores the input exactly, and the construction is deterministic.
+// the replay restores the input exactly, and the construction is deterministic; and the
+// renumbering the progressive method runs on (internal/Cylindrical/Breadth_first_order.h).
+#include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Breadth_first_order.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_table.h>
 
@@ -572,6 +575,95 @@ TEST(ProgressiveMesh, OrderedStarOfInput)
   ASSERT_GE(b.neighbors.size(), 2u);
   EXPECT_EQ(b.neighbors, (std::vector<int>{2, 8, 7, 0}));
   EXPECT_EQ(b.faces.size() + 1, b.neighbors.size());
+}
+
+// The input of the progressive method renumbered (Breadth_first_order.h), from a tube
+// whose vertices and faces are shuffled: a permutation that keeps every point, label,
+// face and corner rotation, with neighbours close in the new order; a map of the
+// renumbered tube, computed from the geometry, comes back as the map the same formula
+// gives on the shuffled tube itself.
+TEST(BreadthFirstOrder, RenumbersAShuffledTubeWithNeighboursCloseAndMapsBack)
+{
+  const int around = 16, rings = 40;
+  const Tube_mesh tube = make_tube(around, rings, 0.05, 0.01, true, 5);
+  std::mt19937 rng(11);
+  std::vector<int> vertex_to(tube.points.size()), face_to(tube.faces.size());
+  for(std::size_t i = 0; i < vertex_to.size(); ++i) vertex_to[i] = static_cast<int>(i);
+  for(std::size_t i = 0; i < face_to.size(); ++i) face_to[i] = static_cast<int>(i);
+  std::shuffle(vertex_to.begin(), vertex_to.end(), rng);
+  std::shuffle(face_to.begin(), face_to.end(), rng);
+  Tube_mesh shuffled = tube;
+  for(std::size_t v = 0; v < vertex_to.size(); ++v) {
+    shuffled.points[vertex_to[v]] = tube.points[v];
+    shuffled.boundary[vertex_to[v]] = tube.boundary[v];
+  }
+  for(std::size_t f = 0; f < face_to.size(); ++f)
+    for(int i = 0; i < 3; ++i) shuffled.faces[face_to[f]][i] = vertex_to[tube.faces[f][i]];
+
+  const Cyl::Renumbered_tube r = Cyl::renumber_breadth_first(shuffled);
+  const int nv = shuffled.number_of_vertices(), nf = shuffled.number_of_faces();
+  std::vector<int> vertices = r.original_vertex, faces = r.original_face;
+  std::sort(vertices.begin(), vertices.end());
+  std::sort(faces.begin(), faces.end());
+  for(int v = 0; v < nv; ++v) ASSERT_EQ(vertices[v], v);
+  for(int f = 0; f < nf; ++f) ASSERT_EQ(faces[f], f);
+  std::vector<int> new_vertex(nv);
+  for(int v = 0; v < nv; ++v) {
+    new_vertex[r.original_vertex[v]] = v;
+    EXPECT_EQ(r.mesh.points[v], shuffled.points[r.original_vertex[v]]);
+    EXPECT_EQ(r.mesh.boundary[v], shuffled.boundary[r.original_vertex[v]]);
+  }
+  for(int f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i)
+      EXPECT_EQ(r.original_vertex[r.mesh.faces[f][i]], shuffled.faces[r.original_face[f]][i]);
+
+  // breadth first from the first boundary: every later vertex has an earlier neighbour;
+  // faces by their lowest vertex
+  EXPECT_EQ(r.mesh.boundary[0], Cyl::FIRST_BOUNDARY);
+  std::vector<int> earliest_neighbour(nv, nv);
+  int lowest_before = 0, widest_edge = 0, widest_edge_shuffled = 0;
+  for(int f = 0; f < nf; ++f) {
+    const Triangle& t = r.mesh.faces[f];
+    const int lowest = *std::min_element(t.begin(), t.end());
+    EXPECT_GE(lowest, lowest_before);
+    lowest_before = lowest;
+    for(int i = 0; i < 3; ++i) {
+      const int a = t[i], b = t[(i + 1) % 3];
+      earliest_neighbour[a] = std::min(earliest_neighbour[a], b);
+      earliest_neighbour[b] = std::min(earliest_neighbour[b], a);
+      widest_edge = std::max(widest_edge, std::abs(a - b));
+      widest_edge_shuffled = std::max(widest_edge_shuffled, std::abs(r.original_vertex[a] - r.original_vertex[b]));
+    }
+  }
+  for(int v = 1; v < nv; ++v) EXPECT_LT(earliest_neighbour[v], v) << v;
+  // a breadth-first layer of this tube is about a ring, so an edge spans a few rings at most
+  EXPECT_LE(widest_edge, 3 * around);
+  EXPECT_GT(widest_edge_shuffled, nv / 2);
+
+  // the angle and height of each point, and the turns of each corner from those angles
+  const auto map_from_geometry = [](const Tube_mesh& m) {
+    Cyl::Cylindrical_map map;
+    map.height = 4;
+    for(const Cyl::Vec3& p : m.points) {
+      map.u.push_back(CGAL::Surface_mesh_parameterization::Cylinder_domain_traits::wrap(
+        std::atan2(p[1], p[0]) / (2 * 3.14159265358979323846)));
+      map.v.push_back(p[2]);
+    }
+    for(const Triangle& t : m.faces)
+      for(int i = 0; i < 3; ++i)
+        map.turns.push_back(CGAL::Surface_mesh_parameterization::Cylinder_domain_traits::shortest_turns(
+          map.u[t[i]], map.u[t[(i + 1) % 3]]));
+    return map;
+  };
+  const Cyl::Cylindrical_map back = Cyl::map_of_original(r, map_from_geometry(r.mesh));
+  const Cyl::Cylindrical_map expected = map_from_geometry(shuffled);
+  EXPECT_EQ(back.height, expected.height);
+  EXPECT_EQ(back.u, expected.u);
+  EXPECT_EQ(back.v, expected.v);
+  EXPECT_EQ(back.turns, expected.turns);
+  int turning = 0;
+  for(int k : expected.turns) turning += (k != 0);
+  EXPECT_GT(turning, 0); // the corners crossing u = 0 are told apart from the others
 }
 
 } // namespace

@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_parameterization_checker.h>
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_distortion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Breadth_first_order.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Corner_opposites.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Face_metric.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Global_stretch_optimizer.h>
@@ -147,7 +148,8 @@ class Progressive_parameterization
 
 public:
   Progressive_parameterization(const Tube_mesh& mesh, const Progressive_options& options)
-    : m_mesh(mesh), m_options(options), m_loop(options.threads), m_workspaces(m_loop.slots())
+    : m_input(mesh), m_renumbered(renumber_breadth_first(mesh)), m_mesh(m_renumbered.mesh), m_options(options),
+      m_loop(options.threads), m_workspaces(m_loop.slots())
   {}
 
   /// Fills `map` (its height set by the caller, or 0 with `optimize_height`: the method
@@ -164,7 +166,8 @@ public:
     const auto build = [this] { m_pm = build_progressive_mesh(m_mesh); };
     if(m_options.conformal_height && !(m_height > 0))
     {
-      const auto solve = [this] { m_height = Cylindrical::conformal_height(m_mesh); };
+      // of the input as it is: the same number as the linear map's conformal height
+      const auto solve = [this] { m_height = Cylindrical::conformal_height(m_input); };
       if(m_loop.slots() > 1)
         m_loop.run_side_by_side(build, solve); // the phase "progressive_mesh" holds both
       else
@@ -281,7 +284,6 @@ public:
       energy -= decrease;
     }
     end_phase("final_passes");
-    map.height = m_height;
     write_map(map);
     return OK;
   }
@@ -1002,14 +1004,18 @@ private:
     return check.valid;
   }
 
+  /// The map, of the input's vertices and faces.
   void write_map(Cylindrical_map& map) const
   {
-    map.u = m_u;
-    map.v = m_v;
-    map.turns.resize(m_offset.size());
+    Cylindrical_map renumbered;
+    renumbered.height = m_height;
+    renumbered.u = m_u;
+    renumbered.v = m_v;
+    renumbered.turns.resize(m_offset.size());
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
       for(int i = 0; i < 3; ++i)
-        map.turns[3 * f + i] = m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i];
+        renumbered.turns[3 * f + i] = m_offset[3 * f + (i + 1) % 3] - m_offset[3 * f + i];
+    map = map_of_original(m_renumbered, renumbered);
   }
 
   bool report_progress(double fraction) const
@@ -1023,7 +1029,13 @@ private:
     return ERROR_CANCELLED;
   }
 
-  const Tube_mesh& m_mesh;
+  // The method runs on the input renumbered (Breadth_first_order.h): on a large mesh its
+  // time otherwise depends on the order of the file (the 832k-face armadillo
+  // Loop-subdivided by CGAL, 2 threads, the method alone: 8.9-9.9 s in the file's order,
+  // 7.8-8.5 s renumbered; the same file shuffled: 11.8 s, 8.8 s renumbered).
+  const Tube_mesh& m_input;
+  const Renumbered_tube m_renumbered;
+  const Tube_mesh& m_mesh; // m_renumbered.mesh
   Progressive_options m_options;
   Progressive_statistics m_statistics;
   double m_height = 1, m_area = 1, m_scale = 1;
