@@ -2,8 +2,9 @@
 // twisted and randomly flipped tubes, every state from the base to the input is a valid
 // tube (manifold stars, Euler characteristic 0, each boundary one loop of >= 3 vertices,
 // no interior edge joining two vertices of one boundary), the base is the 6-vertex prism,
-// the replay restores the input exactly, and the construction is deterministic; and the
-// renumbering the progressive method runs on (internal/Cylindrical/Breadth_first_order.h).
+// the replay restores the input exactly, and the construction is deterministic, with
+// bands or without, on any number of threads; and the renumbering the progressive method
+// runs on (internal/Cylindrical/Breadth_first_order.h).
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Breadth_first_order.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
@@ -14,11 +15,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -575,6 +578,27 @@ TEST(ProgressiveMesh, OrderedStarOfInput)
   ASSERT_GE(b.neighbors.size(), 2u);
   EXPECT_EQ(b.neighbors, (std::vector<int>{2, 8, 7, 0}));
   EXPECT_EQ(b.faces.size() + 1, b.neighbors.size());
+}
+
+// A mesh large enough for bands (here of 500 vertices, 8 of them): every state is still
+// a valid tube down to the prism, the bands did collapse (the sequence is not the one
+// without them), and bands run on threads of their own give the same progressive mesh.
+TEST(ProgressiveMesh, BandsCollapsedAtTheSameTimeKeepEveryStateATubeAndDoNotDependOnThreads)
+{
+  Tube_mesh m = make_tube(40, 100, 0.1, 0.02, true, 31);
+  random_flips(m, 400, 32);
+  Cyl::Progressive_mesh_options banded, whole;
+  banded.band_vertices = 500;
+  whole.band_vertices = 0;
+  build_and_check(m, 97, banded);
+  const Cyl::Progressive_mesh serial = Cyl::build_progressive_mesh(m, banded);
+  const auto on_threads = [](std::size_t n, const std::function<void(std::size_t)>& body) {
+    std::vector<std::thread> threads;
+    for(std::size_t i = 0; i < n; ++i) threads.emplace_back(body, i);
+    for(std::thread& t : threads) t.join();
+  };
+  EXPECT_TRUE(same_progressive_mesh(serial, Cyl::build_progressive_mesh(m, banded, on_threads)));
+  EXPECT_FALSE(same_progressive_mesh(serial, Cyl::build_progressive_mesh(m, whole)));
 }
 
 // The input of the progressive method renumbered (Breadth_first_order.h), from a tube

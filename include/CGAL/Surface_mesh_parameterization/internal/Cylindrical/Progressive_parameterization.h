@@ -163,7 +163,14 @@ public:
     m_offset.assign(3 * m_mesh.faces.size(), 0);
 
     m_height = map.height;
-    const auto build = [this] { m_pm = build_progressive_mesh(m_mesh); };
+    const auto build = [this] {
+      // its bands (the mesh is in breadth-first order: each one a stretch of the tube) on
+      // the threads of the loop
+      m_pm = build_progressive_mesh(m_mesh, Progressive_mesh_options(),
+                                    [this](std::size_t n, const std::function<void(std::size_t)>& body) {
+                                      m_loop.run(n, [&body](std::size_t band, int) { body(band); }, 1);
+                                    });
+    };
     if(m_options.conformal_height && !(m_height > 0))
     {
       // of the input as it is: the same number as the linear map's conformal height
