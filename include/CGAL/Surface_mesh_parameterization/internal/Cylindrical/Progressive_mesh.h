@@ -247,23 +247,11 @@ public:
     int forced = 0;
     bool forcing = false;
     for(;;) {
-      while(m_alive_count > 6 && !fr.heap.empty()) {
-        const int r = fr.heap.top();
-        if(!m_exact[r]) {
-          update_vertex(fr, r);
-          continue;
+      while(m_alive_count > 6 && !fr.heap.empty())
+        if(collapse_cheapest(fr)) {
+          --m_alive_count;
+          if(forcing) ++forced;
         }
-        const int k = m_target[r];
-        int edge_faces[2];
-        int n_edge_faces;
-        if(!is_legal(fr, r, k, edge_faces, n_edge_faces)) { // only the boundary-size rule gets here
-          update_vertex(fr, r);
-          continue;
-        }
-        collapse(fr, r, k, edge_faces, n_edge_faces);
-        --m_alive_count;
-        if(forcing) ++forced;
-      }
       if(m_alive_count <= 6 || !m_geometric) break;
       // Stalled on the geometric checks: go on with any collapse that keeps a valid tube.
       m_geometric = false;
@@ -286,7 +274,7 @@ private:
     std::vector<std::pair<double, int>> candidates;
     std::vector<Vertex_split> splits;
     std::vector<int> changed;
-    std::vector<double> keys; // of the collapses, in order
+    std::vector<double> keys; // of a band's collapses, in order
     const std::vector<char>* movable = nullptr;
     bool may_move(int v) const { return !movable || (*movable)[v]; }
   };
@@ -380,23 +368,8 @@ private:
           ++left;
         }
       const int stop = left / m_options.band_reduction;
-      while(left > stop && !fr.heap.empty()) {
-        const int r = fr.heap.top();
-        if(!m_exact[r]) {
-          update_vertex(fr, r);
-          continue;
-        }
-        const int k = m_target[r];
-        int edge_faces[2];
-        int n_edge_faces;
-        if(!is_legal(fr, r, k, edge_faces, n_edge_faces)) {
-          update_vertex(fr, r);
-          continue;
-        }
-        fr.keys.push_back(fr.heap.key(r));
-        collapse(fr, r, k, edge_faces, n_edge_faces);
-        --left;
-      }
+      while(left > stop && !fr.heap.empty())
+        if(collapse_cheapest(fr)) --left;
       fr.heap = Vertex_heap(0); // its memory back before the others finish
     });
     // merge by (cost, band); the stamps go on above every band's
@@ -426,6 +399,25 @@ private:
       m_exact[v] = 0;
       m_target[v] = -1;
     }
+  }
+
+  /// The top of `fr`'s heap: collapses it if its key is exact and its collapse still
+  /// legal (the cheapest legal collapse of the front), else makes its key exact; returns
+  /// whether it collapsed.
+  bool collapse_cheapest(Front& fr)
+  {
+    const int r = fr.heap.top();
+    const int k = m_target[r];
+    int edge_faces[2];
+    int n_edge_faces;
+    // an exact key's collapse is illegal only by the boundary-size rule
+    if(!m_exact[r] || !is_legal(fr, r, k, edge_faces, n_edge_faces)) {
+      update_vertex(fr, r);
+      return false;
+    }
+    if(fr.movable) fr.keys.push_back(fr.heap.key(r));
+    collapse(fr, r, k, edge_faces, n_edge_faces);
+    return true;
   }
 
   int label(int v) const { return m_mesh.boundary[v]; }
