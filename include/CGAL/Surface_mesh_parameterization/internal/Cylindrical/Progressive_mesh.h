@@ -341,20 +341,20 @@ private:
   /// reads or writes are then all in the band, so the bands' collapses commute, and
   /// merged in the order of their costs they are one sequence of the whole mesh. The
   /// bands depend only on the mesh, not on the threads. The cheapest-first run on the
-  /// whole mesh then goes on from there.
+  /// whole mesh then goes on from there, every alive vertex scheduled anew (which also
+  /// resets the bands' exact keys and targets).
   void collapse_in_bands()
   {
     const int size = m_options.band_vertices;
     if(!(size > 0) || m_n < 2 * size) return;
-    const int bands = m_n / size;
-    std::vector<int> band_of(m_n);
-    for(int v = 0; v < m_n; ++v) band_of[v] = std::min(bands - 1, v / size);
+    const int bands = m_n / size; // the last one takes the rest
+    const auto band_of = [bands, size](int v) { return std::min(bands - 1, v / size); };
     std::vector<char> movable(m_n, 0);
     for(int v = 0; v < m_n; ++v)
       movable[v] = m_alive[v] && label(v) == INTERIOR;
     for(const Triangle& t : m_faces)
       for(int i = 0; i < 3; ++i)
-        if(band_of[t[i]] != band_of[t[(i + 1) % 3]]) movable[t[i]] = movable[t[(i + 1) % 3]] = 0;
+        if(band_of(t[i]) != band_of(t[(i + 1) % 3])) movable[t[i]] = movable[t[(i + 1) % 3]] = 0;
     std::vector<std::unique_ptr<Front>> fronts(bands);
     m_run_each(static_cast<std::size_t>(bands), [&](std::size_t b) {
       fronts[b].reset(new Front(m_n));
@@ -394,10 +394,6 @@ private:
     for(const auto& fr : fronts) {
       m_front.stamp = std::max(m_front.stamp, fr->stamp);
       m_front.stamp2 = std::max(m_front.stamp2, fr->stamp2);
-    }
-    for(int v = 0; v < m_n; ++v) {
-      m_exact[v] = 0;
-      m_target[v] = -1;
     }
   }
 
