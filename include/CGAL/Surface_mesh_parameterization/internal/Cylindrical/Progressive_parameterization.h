@@ -24,6 +24,7 @@
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parallel_loop.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Split_batcher.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Split_prefetch.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_table.h>
 
@@ -226,6 +227,8 @@ public:
       apply_claimed_splits(pass_due);
       // while the batch is settled, the next one is claimed: the topology stays as it is
       const std::size_t next = m_replay->next_split_index();
+      if(batch_limit == 1)
+        prefetch_next_splits(next); // with batches, claiming them fetches their regions
       code = settle_split_batch(message, [&] { m_batcher.claim(*m_replay, next, batch_limit); });
       if(code != OK)
         return code;
@@ -836,6 +839,37 @@ private:
     }
   }
 
+  /// Splits one at a time: while split `next - 1` is settled, the regions of `next` and
+  /// of the splits after it are fetched into the cache (Split_prefetch.h).
+  void prefetch_next_splits(std::size_t next) const
+  {
+    prefetch_split_regions(*m_replay, next, [this](int x) {
+      prefetch(&m_u[x]);
+      prefetch(&m_v[x]);
+      prefetch(&m_mesh.points[x]);
+    });
+    if(next < m_pm.splits.size())
+      for(int f : m_replay->incident_faces(m_pm.splits[next].kept))
+        prefetch_faces_of(*m_replay, m_replay->face(f), false);
+  }
+
+  /// A split of a batch, applied: what settling it reads of its new vertex's 1-ring
+  /// (found in the topology, which the batch's claim has fetched already).
+  void prefetch_new_vertex_ring(const Vertex_split& s) const
+  {
+    for(int f : m_replay->incident_faces(s.removed))
+    {
+      prefetch(&m_offset[3 * f]);
+      for(int x : m_replay->face(f))
+      {
+        prefetch(&m_u[x]);
+        prefetch(&m_v[x]);
+        prefetch(&m_mesh.points[x]);
+      }
+      prefetch_faces_of(*m_replay, m_replay->face(f), false);
+    }
+  }
+
   /// Places and optimizes the new vertices of the batch, in parallel, while this thread
   /// runs `beside()`; the error of the first split that failed, if any.
   template <class Beside>
@@ -844,6 +878,8 @@ private:
     m_loop.run_beside(
       m_pending.size(),
       [this](std::size_t k, int slot) {
+        if(k + 1 < m_pending.size()) // most often the next one of this thread
+          prefetch_new_vertex_ring(*m_pending[k + 1].split);
         Pending_split& p = m_pending[k];
         p.code = settle_split(*p.split, p.scale, m_workspaces[slot], p.exact, p.message);
       },

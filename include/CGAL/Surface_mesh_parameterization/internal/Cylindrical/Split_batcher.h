@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPLIT_BATCHER_H
 
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Progressive_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Split_prefetch.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -36,8 +37,12 @@ public:
     const std::uint64_t first_claim = m_claims + 1;
     for(std::size_t i = first; i < splits.size() && m_batch.size() < limit; ++i)
     {
-      if(limit > 1 && !claim_region(replay, splits[i], first_claim))
-        break;
+      if(limit > 1)
+      {
+        prefetch_split_regions(replay, i, [this](int x) { prefetch(&m_claimed[x]); });
+        if(!claim_region(replay, splits[i], first_claim))
+          break;
+      }
       m_batch.push_back(i);
     }
     return m_batch;
@@ -68,6 +73,7 @@ private:
         m_claimed[x] = claim;
         m_ring_1.push_back(x);
       }
+    prefetch_faces_of(replay, m_ring_1, true);
     for(int x : m_ring_1)
       for(int f : replay.incident_faces(x))
         for(int y : replay.face(f))
