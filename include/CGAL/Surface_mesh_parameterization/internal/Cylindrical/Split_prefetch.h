@@ -4,7 +4,7 @@
 // itself, the faces, their vertices' lists, and so on. Started a few splits ahead, one step
 // per split, the waits of several splits overlap. Only a hint to the processor: what is
 // read and computed does not change. (832k-face armadillo, in-process: claiming the
-// batches on two threads 1.07 s -> 0.48 s; applying and settling the splits on one
+// batches on two threads about 1.05 s -> 0.5 s; applying and settling the splits on one
 // thread 4.0 s -> 3.45 s.)
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPLIT_PREFETCH_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPLIT_PREFETCH_H
