@@ -843,14 +843,11 @@ private:
   /// of the splits after it are fetched into the cache (Split_prefetch.h).
   void prefetch_next_splits(std::size_t next) const
   {
-    prefetch_split_regions(*m_replay, next, [this](int x) {
-      prefetch(&m_u[x]);
-      prefetch(&m_v[x]);
-      prefetch(&m_mesh.points[x]);
-    });
+    prefetch_split_regions(*m_replay, next, [this](int x) { prefetch_vertex(x); });
     if(next < m_pm.splits.size())
       for(int f : m_replay->incident_faces(m_pm.splits[next].kept))
-        prefetch_faces_of(*m_replay, m_replay->face(f), false);
+        for(int x : m_replay->face(f))
+          prefetch_face_list(*m_replay, x);
   }
 
   /// A split of a batch, applied: what settling it reads of its new vertex's 1-ring
@@ -862,12 +859,18 @@ private:
       prefetch(&m_offset[3 * f]);
       for(int x : m_replay->face(f))
       {
-        prefetch(&m_u[x]);
-        prefetch(&m_v[x]);
-        prefetch(&m_mesh.points[x]);
+        prefetch_vertex(x);
+        prefetch_face_list(*m_replay, x);
       }
-      prefetch_faces_of(*m_replay, m_replay->face(f), false);
     }
+  }
+
+  /// What optimizing a vertex reads of `x` itself: its place on the map and on the surface.
+  void prefetch_vertex(int x) const
+  {
+    prefetch(&m_u[x]);
+    prefetch(&m_v[x]);
+    prefetch(&m_mesh.points[x]);
   }
 
   /// Places and optimizes the new vertices of the batch, in parallel, while this thread

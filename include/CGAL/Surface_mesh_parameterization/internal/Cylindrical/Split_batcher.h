@@ -73,7 +73,10 @@ private:
         m_claimed[x] = claim;
         m_ring_1.push_back(x);
       }
-    prefetch_faces_of(replay, m_ring_1, true);
+    for(int x : m_ring_1)
+      prefetch_face_list(replay, x);
+    for(int x : m_ring_1)
+      prefetch_faces(replay, x);
     for(int x : m_ring_1)
       for(int f : replay.incident_faces(x))
         for(int y : replay.face(f))

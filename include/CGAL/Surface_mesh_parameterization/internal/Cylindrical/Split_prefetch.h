@@ -31,6 +31,22 @@ inline void prefetch(const void* p)
 #endif
 }
 
+/// The steps of finding a region, for vertex `v`: the entry of its list of faces, the
+/// list itself (where the entry points), the faces (where the list points).
+inline void prefetch_face_entry(const Progressive_mesh_replay& replay, int v) { prefetch(&replay.incident_faces(v)); }
+
+inline void prefetch_face_list(const Progressive_mesh_replay& replay, int v)
+{
+  if(!replay.incident_faces(v).empty())
+    prefetch(replay.incident_faces(v).data());
+}
+
+inline void prefetch_faces(const Progressive_mesh_replay& replay, int v)
+{
+  for(int f : replay.incident_faces(v))
+    prefetch(&replay.face(f));
+}
+
 /// Called once per split `i` of `replay`'s progressive mesh, as it is taken: starts
 /// fetching what finding the regions of the splits after it reads, one step further for
 /// the nearer ones, in the topology of the moment (the splits in between may change it a
@@ -41,33 +57,18 @@ void prefetch_split_regions(const Progressive_mesh_replay& replay, std::size_t i
 {
   const std::vector<Vertex_split>& splits = replay.progressive_mesh().splits;
   if(i + 8 < splits.size())
-    prefetch(&replay.incident_faces(splits[i + 8].kept));
-  if(i + 4 < splits.size() && !replay.incident_faces(splits[i + 4].kept).empty())
-    prefetch(replay.incident_faces(splits[i + 4].kept).data());
+    prefetch_face_entry(replay, splits[i + 8].kept);
+  if(i + 4 < splits.size())
+    prefetch_face_list(replay, splits[i + 4].kept);
   if(i + 2 < splits.size())
-    for(int f : replay.incident_faces(splits[i + 2].kept))
-      prefetch(&replay.face(f));
+    prefetch_faces(replay, splits[i + 2].kept);
   if(i + 1 < splits.size())
     for(int f : replay.incident_faces(splits[i + 1].kept))
       for(int x : replay.face(f))
       {
-        prefetch(&replay.incident_faces(x));
+        prefetch_face_entry(replay, x);
         vertex_data(x);
       }
-}
-
-/// The last step for the vertices of a 1-ring: their lists of faces, and, with
-/// `with_faces`, the faces themselves.
-template <class Vertices>
-void prefetch_faces_of(const Progressive_mesh_replay& replay, const Vertices& vertices, bool with_faces)
-{
-  for(int x : vertices)
-    if(!replay.incident_faces(x).empty())
-      prefetch(replay.incident_faces(x).data());
-  if(with_faces)
-    for(int x : vertices)
-      for(int f : replay.incident_faces(x))
-        prefetch(&replay.face(f));
 }
 
 } // namespace Cylindrical

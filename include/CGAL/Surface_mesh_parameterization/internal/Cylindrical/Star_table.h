@@ -108,11 +108,10 @@ private:
   // faster, of 6.5 s).
   static void prefetch_faces_ahead(const Progressive_mesh_replay& replay, std::size_t v, std::size_t end)
   {
-    if(v + 8 < end && !replay.incident_faces(static_cast<int>(v + 8)).empty())
-      prefetch(replay.incident_faces(static_cast<int>(v + 8)).data());
+    if(v + 8 < end)
+      prefetch_face_list(replay, static_cast<int>(v + 8));
     if(v + 4 < end)
-      for(int f : replay.incident_faces(static_cast<int>(v + 4)))
-        prefetch(&replay.face(f));
+      prefetch_faces(replay, static_cast<int>(v + 4));
   }
 
   // Greedy: each vertex in turn takes the smallest colour none of its coloured
