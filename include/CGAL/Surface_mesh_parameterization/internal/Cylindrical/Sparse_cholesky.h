@@ -3,6 +3,9 @@
 // supernodal factorization when the build found SuiteSparse (several times faster on
 // large meshes), Eigen's SimplicialLDLT otherwise. A sequence of matrices of one pattern
 // is analyzed once (the fill-reducing ordering is the costly part) and refactorized.
+// The simplicial factorization keeps its fill-reducing permutation itself: Eigen's own
+// finds the same AMD ordering from a copy of the whole matrix, transposed and added to
+// itself first, which takes as long again (16k unknowns: 23 ms instead of 12).
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 
@@ -43,8 +46,8 @@ public:
   {
     if(m_method == Simplicial)
     {
-      m_simplicial.compute(a);
-      return m_simplicial.info() == Eigen::Success;
+      analyze(a);
+      return refactorize(a);
     }
     m_solver.compute(a);
     return m_solver.info() == Eigen::Success;
@@ -56,7 +59,12 @@ public:
   {
     if(m_method == Simplicial)
     {
-      m_simplicial.analyzePattern(a);
+      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> elimination_order; // its k-th index: the row of `a` eliminated k-th
+      Eigen::AMDOrdering<int>()(a.selfadjointView<Eigen::Lower>(), elimination_order);
+      m_permutation = elimination_order.inverse(); // row i of `a` goes to row m_permutation(i)
+      m_permuted.resize(a.rows(), a.cols());
+      m_permuted.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_permutation);
+      m_simplicial.analyzePattern(m_permuted);
       return;
     }
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
@@ -70,7 +78,8 @@ public:
   {
     if(m_method == Simplicial)
     {
-      m_simplicial.factorize(a);
+      m_permuted.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_permutation);
+      m_simplicial.factorize(m_permuted);
       return m_simplicial.info() == Eigen::Success;
     }
     m_solver.factorize(a);
@@ -81,7 +90,8 @@ public:
   {
     if(m_method == Simplicial)
     {
-      x = m_simplicial.solve(b);
+      const Vector permuted_b = m_permutation * b;
+      x = m_permutation.inverse() * m_simplicial.solve(permuted_b);
       return m_simplicial.info() == Eigen::Success && x.allFinite();
     }
     x = m_solver.solve(b);
@@ -135,7 +145,10 @@ private:
 #else
   Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
 #endif
-  Eigen::SimplicialLLT<Matrix, Eigen::Lower> m_simplicial;
+  // the permuted matrix, its upper triangle: what Eigen factorizes without a copy
+  Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> m_simplicial;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> m_permutation;
+  Matrix m_permuted;
 };
 
 } // namespace Cylindrical
