@@ -573,24 +573,7 @@ private:
       for(int i = 0; i < 3; ++i)
         m_corners[fill[m_faces[f][i]]++] = 3 * f + i;
 
-    // the lower triangle of the pattern, then each face entry's place in it
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(21 * m_ids.size() + n);
-    for(int k = 0; k < n; ++k)
-      triplets.emplace_back(k, k, 0.0);
-    for(int f : m_ids)
-    {
-      int dofs[6];
-      face_dofs(f, dofs);
-      for(int a = 0; a < 6; ++a)
-        for(int b = 0; b <= a; ++b)
-          if(dofs[a] >= 0 && dofs[b] >= 0)
-            triplets.emplace_back(std::max(dofs[a], dofs[b]), std::min(dofs[a], dofs[b]), 0.0);
-    }
-    m_matrix.resize(n, n);
-    m_matrix.setFromTriplets(triplets.begin(), triplets.end());
-    m_matrix.makeCompressed();
-    std::vector<Eigen::Triplet<double>>().swap(triplets);
+    build_pattern();
     m_slots.assign(21 * m_ids.size(), -1);
     for(std::size_t k = 0; k < m_ids.size(); ++k)
     {
@@ -610,6 +593,40 @@ private:
     m_dx.assign(nv, 0.0);
     m_dy.assign(nv, 0.0);
     return true;
+  }
+
+  /// The lower triangle of the matrix, all zeros, column by column: a vertex's unknowns
+  /// couple with those of the vertices it shares a face with, itself included. Built
+  /// from each vertex's neighbours directly: the 21 entries of each face sorted as
+  /// triplets took 16 of the 19 ms of the setup at 8000 vertices.
+  void build_pattern()
+  {
+    std::vector<int> outer(1, 0), inner, ring;
+    inner.reserve(10 * m_unknowns);
+    for(int vertex : m_vertices)
+    {
+      ring.clear();
+      for(int c = m_corner_begin[vertex]; c < m_corner_begin[vertex + 1]; ++c)
+        for(int w : m_faces[m_corners[c] / 3])
+          ring.push_back(w);
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      // the unknowns are numbered in vertex order: a column's rows are those of the
+      // neighbours in order, from its own on
+      for(int column : {m_dof_x[vertex], m_dof_y[vertex]})
+      {
+        if(column < 0)
+          continue;
+        for(int w : ring)
+          for(int row : {m_dof_x[w], m_dof_y[w]})
+            if(row >= column)
+              inner.push_back(row);
+        outer.push_back(static_cast<int>(inner.size()));
+      }
+    }
+    const std::vector<double> zeros(inner.size(), 0.0);
+    m_matrix = Eigen::Map<const Matrix>(m_unknowns, m_unknowns, static_cast<Eigen::Index>(inner.size()), outer.data(),
+                                        inner.data(), zeros.data());
   }
 
   void face_dofs(int f, int dofs[6]) const
