@@ -477,21 +477,31 @@ private:
   /// 3.7 s to 1.6 s, for 0.01 % more stretch.)
   void mark_vertices_to_revisit()
   {
-    const int nv = m_mesh.number_of_vertices();
+    const std::size_t nv = m_mesh.points.size();
+    // the mean over the vertices with a star, summed by blocks (as total_energy)
+    std::vector<std::pair<double, int>> block_total(Parallel_loop::blocks(nv, sum_block_size));
+    m_loop.run_blocks(nv, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
+      std::pair<double, int> total(0.0, 0);
+      for(std::size_t v = begin; v < end; ++v)
+        if(!m_stars.star(static_cast<int>(v)).faces.empty())
+          total.first += m_decrease[v], ++total.second;
+      block_total[b] = total;
+    });
     double total = 0;
     int with_star = 0;
-    for(int v = 0; v < nv; ++v)
-      if(!m_stars.star(v).faces.empty())
-        total += m_decrease[v], ++with_star;
+    for(const auto& block : block_total)
+      total += block.first, with_star += block.second;
     const double mean = total / std::max(1, with_star);
     m_revisit.assign(nv, 0);
-    for(int v = 0; v < nv; ++v)
-    {
-      bool gained = m_decrease[v] > mean;
-      for(int n : m_stars.star(v).neighbors)
-        gained = gained || m_decrease[n] > mean;
-      m_revisit[v] = gained;
-    }
+    m_loop.run_blocks(nv, sum_block_size, [&](std::size_t, std::size_t begin, std::size_t end, int) {
+      for(std::size_t v = begin; v < end; ++v)
+      {
+        bool gained = m_decrease[v] > mean;
+        for(int n : m_stars.star(static_cast<int>(v)).neighbors)
+          gained = gained || m_decrease[n] > mean;
+        m_revisit[v] = gained;
+      }
+    });
   }
 
   /// Newton's method on all active vertices at once (Global_stretch_optimizer.h); with the
@@ -592,8 +602,8 @@ private:
   {
     m_area = active_surface_area();
     const std::size_t faces = m_mesh.faces.size();
-    m_height_blocks.assign(Parallel_loop::blocks(faces, height_block_size), Height_stretch_model(m_height, m_area));
-    m_loop.run_blocks(faces, height_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
+    m_height_blocks.assign(Parallel_loop::blocks(faces, sum_block_size), Height_stretch_model(m_height, m_area));
+    m_loop.run_blocks(faces, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
       Height_stretch_model& model = m_height_blocks[b];
       for(std::size_t f = begin; f < end; ++f)
       {
@@ -972,19 +982,30 @@ private:
     return area;
   }
 
+  /// The energy of the active faces, summed a block of them at a time on the loop's
+  /// threads, then the blocks in order: the same for any number of threads (the final
+  /// sweeps of an 832k-face map with the height free ask for it after every sweep).
   double total_energy() const
   {
     const double scale = surface_scale(m_area, m_height);
+    const std::size_t faces = m_mesh.faces.size();
+    std::vector<double> block_energy(Parallel_loop::blocks(faces, sum_block_size), 0.0);
+    m_loop.run_blocks(faces, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
+      double energy = 0;
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        if(!m_replay->is_active_face(static_cast<int>(f)))
+          continue;
+        const Triangle& t = m_replay->face(static_cast<int>(f));
+        const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
+        energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
+                                           m_mesh.points[t[2]], scale);
+      }
+      block_energy[b] = energy;
+    });
     double energy = 0;
-    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
-    {
-      if(!m_replay->is_active_face(static_cast<int>(f)))
-        continue;
-      const Triangle& t = m_replay->face(static_cast<int>(f));
-      const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-      energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
-                                         m_mesh.points[t[2]], scale);
-    }
+    for(double e : block_energy)
+      energy += e;
     return energy;
   }
 
@@ -1087,7 +1108,7 @@ private:
   double m_height = 1, m_area = 1, m_scale = 1;
   mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
   mutable double m_area_of_level = 0;
-  static constexpr std::size_t height_block_size = 16384; // faces summed on one thread
+  static constexpr std::size_t sum_block_size = 16384; // faces (or vertices) summed on one thread
   std::vector<Height_stretch_model> m_height_blocks;      // of active_best_height
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
