@@ -580,15 +580,18 @@ TEST(ProgressiveMesh, OrderedStarOfInput)
   EXPECT_EQ(b.faces.size() + 1, b.neighbors.size());
 }
 
-// A mesh large enough for bands (here of 500 vertices, 8 of them): every state is still
-// a valid tube down to the prism, the bands did collapse (the sequence is not the one
-// without them), and bands run on threads of their own give the same progressive mesh.
+// A mesh large enough for bands (here of 500 vertices, 8 of them, in two rounds): every
+// state is still a valid tube down to the prism, the bands did collapse (the sequence is
+// not the one without them), so did the second round's (not the one of the first round
+// alone), and bands run on threads of their own give the same progressive mesh.
 TEST(ProgressiveMesh, BandsCollapsedAtTheSameTimeKeepEveryStateATubeAndDoNotDependOnThreads)
 {
   Tube_mesh m = make_tube(40, 100, 0.1, 0.02, true, 31);
   random_flips(m, 400, 32);
-  Cyl::Progressive_mesh_options banded, whole;
-  banded.band_vertices = 500;
+  Cyl::Progressive_mesh_options banded, whole, one_round;
+  banded.band_vertices = one_round.band_vertices = 500;
+  ASSERT_EQ(banded.band_rounds, 2);
+  one_round.band_rounds = 1;
   whole.band_vertices = 0;
   build_and_check(m, 97, banded);
   const Cyl::Progressive_mesh serial = Cyl::build_progressive_mesh(m, banded);
@@ -599,6 +602,7 @@ TEST(ProgressiveMesh, BandsCollapsedAtTheSameTimeKeepEveryStateATubeAndDoNotDepe
   };
   EXPECT_TRUE(same_progressive_mesh(serial, Cyl::build_progressive_mesh(m, banded, on_threads)));
   EXPECT_FALSE(same_progressive_mesh(serial, Cyl::build_progressive_mesh(m, whole)));
+  EXPECT_FALSE(same_progressive_mesh(serial, Cyl::build_progressive_mesh(m, one_round)));
 }
 
 // The input of the progressive method renumbered (Breadth_first_order.h), from a tube

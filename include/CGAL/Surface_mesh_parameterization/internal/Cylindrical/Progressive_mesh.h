@@ -95,6 +95,12 @@ struct Progressive_mesh_options
   int band_vertices = 100000;
   /// ... each band down to this fraction of its vertices
   int band_reduction = 8;
+  /// ... in this many rounds, each one's bands shifted by half a band from the one
+  /// before, so that its borders lie inside the next one's bands: after two rounds the
+  /// run on the whole mesh, on one thread, starts from 1/64 of the vertices instead of
+  /// 1/8 (the 832k-face armadillo on two threads: 1.72-1.91 s to 1.59-1.61 s; the
+  /// stretch of the punched scans Loop-subdivided three times within -1.1 to +0.2 %)
+  int band_rounds = 2;
 };
 
 #ifndef DOXYGEN_RUNNING
@@ -240,7 +246,8 @@ public:
   Progressive_mesh run()
   {
     init();
-    collapse_in_bands();
+    for(int round = 0; round < m_options.band_rounds; ++round)
+      collapse_in_bands((round % 2) * (m_options.band_vertices / 2));
     Front& fr = m_front;
     for(int v = 0; v < m_n; ++v)
       if(m_alive[v]) schedule_vertex(fr, v);
@@ -336,31 +343,40 @@ private:
 
   /// Large meshes: first, bands of consecutive vertex ids collapse on their own, each its
   /// cheapest collapses first, at the same time when `m_run_each` allows, until a band has
-  /// `1 / band_reduction` of its vertices left. A band removes and keeps only its interior
-  /// vertices whose neighbours are all in the band; the faces and vertices such a collapse
-  /// reads or writes are then all in the band, so the bands' collapses commute, and
-  /// merged in the order of their costs they are one sequence of the whole mesh. The
-  /// bands depend only on the mesh, not on the threads. The cheapest-first run on the
-  /// whole mesh then goes on from there, every alive vertex scheduled anew (which also
-  /// resets the bands' exact keys and targets).
-  void collapse_in_bands()
+  /// `1 / band_reduction` of its (movable) vertices left. A band removes and keeps only its
+  /// interior vertices whose neighbours are all in the band; the faces and vertices such a
+  /// collapse reads or writes are then all in the band, so the bands' collapses commute,
+  /// and merged in the order of their costs they are one sequence of the whole mesh. The
+  /// bands depend only on the mesh, not on the threads; band `b` holds the ids from
+  /// `b * band_vertices - shift` on (the first from 0, the last to the end). A round's
+  /// sequence follows the one before. The cheapest-first run on the whole mesh then goes
+  /// on from there, every alive vertex scheduled anew (which also resets the bands' exact
+  /// keys and targets).
+  void collapse_in_bands(int shift)
   {
     const int size = m_options.band_vertices;
     if(!(size > 0) || m_n < 2 * size) return;
     const int bands = m_n / size; // the last one takes the rest
-    const auto band_of = [bands, size](int v) { return std::min(bands - 1, v / size); };
+    const auto band_of = [bands, size, shift](int v) { return std::min(bands - 1, (v + shift) / size); };
     std::vector<char> movable(m_n, 0);
     for(int v = 0; v < m_n; ++v)
       movable[v] = m_alive[v] && label(v) == INTERIOR;
-    for(const Triangle& t : m_faces)
+    for(std::size_t f = 0; f < m_faces.size(); ++f)
+    {
+      if(!m_face_alive[f]) continue;
+      const Triangle& t = m_faces[f];
       for(int i = 0; i < 3; ++i)
         if(band_of(t[i]) != band_of(t[(i + 1) % 3])) movable[t[i]] = movable[t[(i + 1) % 3]] = 0;
+    }
     std::vector<std::unique_ptr<Front>> fronts(bands);
     m_run_each(static_cast<std::size_t>(bands), [&](std::size_t b) {
       fronts[b].reset(new Front(m_n));
       Front& fr = *fronts[b];
       fr.movable = &movable;
-      const int begin = static_cast<int>(b) * size, end = (static_cast<int>(b) == bands - 1) ? m_n : begin + size;
+      fr.stamp = m_front.stamp; // above the marks of the rounds before
+      fr.stamp2 = m_front.stamp2;
+      const int band = static_cast<int>(b);
+      const int begin = std::max(0, band * size - shift), end = (band == bands - 1) ? m_n : (band + 1) * size - shift;
       int left = 0;
       for(int v = begin; v < end; ++v)
         if(movable[v]) {
