@@ -601,32 +601,44 @@ private:
   /// triplets took 16 of the 19 ms of the setup at 8000 vertices.
   void build_pattern()
   {
-    std::vector<int> outer(1, 0), inner, ring;
-    inner.reserve(10 * m_unknowns);
+    std::vector<int> ring_begin(1, 0), rings;
+    rings.reserve(8 * m_vertices.size());
+    Eigen::Index nonzeros = 0;
     for(int vertex : m_vertices)
     {
-      ring.clear();
+      const std::size_t begin = rings.size();
       for(int c = m_corner_begin[vertex]; c < m_corner_begin[vertex + 1]; ++c)
         for(int w : m_faces[m_corners[c] / 3])
-          ring.push_back(w);
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      // the unknowns are numbered in vertex order: a column's rows are those of the
-      // neighbours in order, from its own on
+          rings.push_back(w);
+      std::sort(rings.begin() + begin, rings.end());
+      rings.erase(std::unique(rings.begin() + begin, rings.end()), rings.end());
+      ring_begin.push_back(static_cast<int>(rings.size()));
+      const std::size_t k = ring_begin.size() - 2;
       for(int column : {m_dof_x[vertex], m_dof_y[vertex]})
+        for(int i = ring_begin[k]; column >= 0 && i < ring_begin[k + 1]; ++i)
+          for(int row : {m_dof_x[rings[i]], m_dof_y[rings[i]]})
+            nonzeros += (row >= column) ? 1 : 0;
+    }
+    m_matrix.resize(m_unknowns, m_unknowns);
+    m_matrix.resizeNonZeros(nonzeros);
+    int* outer = m_matrix.outerIndexPtr();
+    int* inner = m_matrix.innerIndexPtr();
+    std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + nonzeros, 0.0);
+    // the unknowns are numbered in vertex order: a column's rows are those of the
+    // neighbours in order, from its own on
+    int entry = 0, column_index = 0;
+    outer[0] = 0;
+    for(std::size_t k = 0; k < m_vertices.size(); ++k)
+      for(int column : {m_dof_x[m_vertices[k]], m_dof_y[m_vertices[k]]})
       {
         if(column < 0)
           continue;
-        for(int w : ring)
-          for(int row : {m_dof_x[w], m_dof_y[w]})
+        for(int i = ring_begin[k]; i < ring_begin[k + 1]; ++i)
+          for(int row : {m_dof_x[rings[i]], m_dof_y[rings[i]]})
             if(row >= column)
-              inner.push_back(row);
-        outer.push_back(static_cast<int>(inner.size()));
+              inner[entry++] = row;
+        outer[++column_index] = entry;
       }
-    }
-    const std::vector<double> zeros(inner.size(), 0.0);
-    m_matrix = Eigen::Map<const Matrix>(m_unknowns, m_unknowns, static_cast<Eigen::Index>(inner.size()), outer.data(),
-                                        inner.data(), zeros.data());
   }
 
   void face_dofs(int f, int dofs[6]) const

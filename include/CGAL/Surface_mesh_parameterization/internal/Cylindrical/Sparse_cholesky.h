@@ -90,9 +90,14 @@ public:
   {
     if(m_method == Simplicial)
     {
-      const Vector permuted_b = m_permutation * b;
-      x = m_permutation.inverse() * m_simplicial.solve(permuted_b);
-      return m_simplicial.info() == Eigen::Success && x.allFinite();
+      if(m_simplicial.info() != Eigen::Success)
+        return false;
+      // Eigen's solve, in place: a solve allocates nothing
+      x = m_permutation * b;
+      m_simplicial.matrixL().solveInPlace(x);
+      m_simplicial.matrixU().solveInPlace(x);
+      x = m_permutation.inverse() * x;
+      return x.allFinite();
     }
     x = m_solver.solve(b);
     return m_solver.info() == Eigen::Success && x.allFinite();
