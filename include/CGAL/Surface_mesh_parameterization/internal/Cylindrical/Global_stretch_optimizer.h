@@ -597,8 +597,9 @@ private:
 
   /// The lower triangle of the matrix, all zeros, column by column: a vertex's unknowns
   /// couple with those of the vertices it shares a face with, itself included. Built
-  /// from each vertex's neighbours directly: the 21 entries of each face sorted as
-  /// triplets took 16 of the 19 ms of the setup at 8000 vertices.
+  /// from each vertex's neighbours directly, in place: with the 21 entries of each face
+  /// sorted as triplets, 5 MB often on fresh pages, the setup at 8000 vertices took 7 to
+  /// 13 ms (in the tool; 19 ms in a process of its own), 6 ms so.
   void build_pattern()
   {
     std::vector<int> ring_begin(1, 0), rings;

@@ -3,9 +3,6 @@
 // supernodal factorization when the build found SuiteSparse (several times faster on
 // large meshes), Eigen's SimplicialLDLT otherwise. A sequence of matrices of one pattern
 // is analyzed once (the fill-reducing ordering is the costly part) and refactorized.
-// The simplicial factorization keeps its fill-reducing permutation itself: Eigen's own
-// finds the same AMD ordering from a copy of the whole matrix, transposed and added to
-// itself first, which takes as long again (16k unknowns: 23 ms instead of 12).
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 
@@ -46,8 +43,8 @@ public:
   {
     if(m_method == Simplicial)
     {
-      analyze(a);
-      return refactorize(a);
+      m_simplicial.compute(a);
+      return m_simplicial.info() == Eigen::Success;
     }
     m_solver.compute(a);
     return m_solver.info() == Eigen::Success;
@@ -59,12 +56,7 @@ public:
   {
     if(m_method == Simplicial)
     {
-      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> elimination_order; // its k-th index: the row of `a` eliminated k-th
-      Eigen::AMDOrdering<int>()(a.selfadjointView<Eigen::Lower>(), elimination_order);
-      m_permutation = elimination_order.inverse(); // row i of `a` goes to row m_permutation(i)
-      m_permuted.resize(a.rows(), a.cols());
-      m_permuted.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_permutation);
-      m_simplicial.analyzePattern(m_permuted);
+      m_simplicial.analyzePattern(a);
       return;
     }
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
@@ -78,8 +70,7 @@ public:
   {
     if(m_method == Simplicial)
     {
-      m_permuted.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_permutation);
-      m_simplicial.factorize(m_permuted);
+      m_simplicial.factorize(a);
       return m_simplicial.info() == Eigen::Success;
     }
     m_solver.factorize(a);
@@ -90,14 +81,8 @@ public:
   {
     if(m_method == Simplicial)
     {
-      if(m_simplicial.info() != Eigen::Success)
-        return false;
-      // Eigen's solve, in place: a solve allocates nothing
-      x = m_permutation * b;
-      m_simplicial.matrixL().solveInPlace(x);
-      m_simplicial.matrixU().solveInPlace(x);
-      x = m_permutation.inverse() * x;
-      return x.allFinite();
+      x = m_simplicial.solve(b);
+      return m_simplicial.info() == Eigen::Success && x.allFinite();
     }
     x = m_solver.solve(b);
     return m_solver.info() == Eigen::Success && x.allFinite();
@@ -150,10 +135,7 @@ private:
 #else
   Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
 #endif
-  // the permuted matrix, its upper triangle: what Eigen factorizes without a copy
-  Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> m_simplicial;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> m_permutation;
-  Matrix m_permuted;
+  Eigen::SimplicialLLT<Matrix, Eigen::Lower> m_simplicial;
 };
 
 } // namespace Cylindrical
