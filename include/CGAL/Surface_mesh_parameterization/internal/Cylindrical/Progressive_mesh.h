@@ -99,7 +99,8 @@ struct Progressive_mesh_options
   /// before, so that its borders lie inside the next one's bands: after two rounds the
   /// run on the whole mesh, on one thread, starts from 1/64 of the vertices instead of
   /// 1/8 (the 832k-face armadillo on two threads: 1.72-1.91 s to 1.59-1.61 s; the
-  /// stretch of the punched scans Loop-subdivided three times within -1.1 to +0.2 %)
+  /// stretch of it and of the punched scans Loop-subdivided three times within -1.1 to
+  /// +0.4 %)
   int band_rounds = 2;
 };
 
