@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -78,6 +79,20 @@ public:
   void run_blocks(std::size_t n, std::size_t size, const Body& body) const
   {
     run(blocks(n, size), [&](std::size_t b, int slot) { body(b, b * size, (std::min)(n, (b + 1) * size), slot); }, 2);
+  }
+
+  /// A sum over `[0, n)` that is the same for any number of threads: `body(begin, end,
+  /// partial)` adds the indices of a block of `size` to `partial` (a copy of `zero`),
+  /// then `add(total, partial)` merges the blocks into `zero` in block order.
+  template <class T, class Body, class Add>
+  T sum_blocks(std::size_t n, std::size_t size, const T& zero, const Body& body, const Add& add) const
+  {
+    std::vector<T> partial(blocks(n, size), zero);
+    run_blocks(n, size, [&](std::size_t b, std::size_t begin, std::size_t end, int) { body(begin, end, partial[b]); });
+    T total = zero;
+    for(const T& block : partial)
+      add(total, block);
+    return total;
   }
 
   /// `body(i, slot)` for every `i` in `[0, n)`, in parallel, while the calling thread

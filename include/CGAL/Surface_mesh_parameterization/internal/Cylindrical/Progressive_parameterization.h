@@ -478,20 +478,19 @@ private:
   void mark_vertices_to_revisit()
   {
     const std::size_t nv = m_mesh.points.size();
-    // the mean over the vertices with a star, summed by blocks (as total_energy)
-    std::vector<std::pair<double, int>> block_total(Parallel_loop::blocks(nv, sum_block_size));
-    m_loop.run_blocks(nv, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
-      std::pair<double, int> total(0.0, 0);
-      for(std::size_t v = begin; v < end; ++v)
-        if(!m_stars.star(static_cast<int>(v)).faces.empty())
-          total.first += m_decrease[v], ++total.second;
-      block_total[b] = total;
-    });
-    double total = 0;
-    int with_star = 0;
-    for(const auto& block : block_total)
-      total += block.first, with_star += block.second;
-    const double mean = total / std::max(1, with_star);
+    // the mean over the vertices with a star: their decreases and their count
+    const std::pair<double, int> total = m_loop.sum_blocks(
+      nv, sum_block_size, std::pair<double, int>(0.0, 0),
+      [&](std::size_t begin, std::size_t end, std::pair<double, int>& partial) {
+        for(std::size_t v = begin; v < end; ++v)
+          if(!m_stars.star(static_cast<int>(v)).faces.empty())
+            partial.first += m_decrease[v], ++partial.second;
+      },
+      [](std::pair<double, int>& sum, const std::pair<double, int>& block) {
+        sum.first += block.first;
+        sum.second += block.second;
+      });
+    const double mean = total.first / std::max(1, total.second);
     m_revisit.assign(nv, 0);
     m_loop.run_blocks(nv, sum_block_size, [&](std::size_t, std::size_t begin, std::size_t end, int) {
       for(std::size_t v = begin; v < end; ++v)
@@ -602,22 +601,20 @@ private:
   {
     m_area = active_surface_area();
     const std::size_t faces = m_mesh.faces.size();
-    m_height_blocks.assign(Parallel_loop::blocks(faces, sum_block_size), Height_stretch_model(m_height, m_area));
-    m_loop.run_blocks(faces, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
-      Height_stretch_model& model = m_height_blocks[b];
-      for(std::size_t f = begin; f < end; ++f)
-      {
-        if(!m_replay->is_active_face(static_cast<int>(f)))
-          continue;
-        const Triangle& t = m_replay->face(static_cast<int>(f));
-        const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-        if(!model.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
-          return;
-      }
-    });
-    Height_stretch_model model(m_height, m_area);
-    for(const Height_stretch_model& block : m_height_blocks)
-      model.add(block);
+    const Height_stretch_model model = m_loop.sum_blocks(
+      faces, sum_block_size, Height_stretch_model(m_height, m_area),
+      [&](std::size_t begin, std::size_t end, Height_stretch_model& partial) {
+        for(std::size_t f = begin; f < end; ++f)
+        {
+          if(!m_replay->is_active_face(static_cast<int>(f)))
+            continue;
+          const Triangle& t = m_replay->face(static_cast<int>(f));
+          const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
+          if(!partial.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
+            return;
+        }
+      },
+      [](Height_stretch_model& sum, const Height_stretch_model& block) { sum.add(block); });
     if(!model.valid())
       return m_height; // not expected (the map is fold-free); keep the height
     const double h = model.best_height();
@@ -988,25 +985,20 @@ private:
   double total_energy() const
   {
     const double scale = surface_scale(m_area, m_height);
-    const std::size_t faces = m_mesh.faces.size();
-    std::vector<double> block_energy(Parallel_loop::blocks(faces, sum_block_size), 0.0);
-    m_loop.run_blocks(faces, sum_block_size, [&](std::size_t b, std::size_t begin, std::size_t end, int) {
-      double energy = 0;
-      for(std::size_t f = begin; f < end; ++f)
-      {
-        if(!m_replay->is_active_face(static_cast<int>(f)))
-          continue;
-        const Triangle& t = m_replay->face(static_cast<int>(f));
-        const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-        energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
-                                           m_mesh.points[t[2]], scale);
-      }
-      block_energy[b] = energy;
-    });
-    double energy = 0;
-    for(double e : block_energy)
-      energy += e;
-    return energy;
+    return m_loop.sum_blocks(
+      m_mesh.faces.size(), sum_block_size, 0.0,
+      [&](std::size_t begin, std::size_t end, double& energy) {
+        for(std::size_t f = begin; f < end; ++f)
+        {
+          if(!m_replay->is_active_face(static_cast<int>(f)))
+            continue;
+          const Triangle& t = m_replay->face(static_cast<int>(f));
+          const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
+          energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
+                                             m_mesh.points[t[2]], scale);
+        }
+      },
+      [](double& sum, double block) { sum += block; });
   }
 
   /// The active part of `replay` as a mesh of its own, faces in id order; `local[v]` is
@@ -1109,7 +1101,6 @@ private:
   mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
   mutable double m_area_of_level = 0;
   static constexpr std::size_t sum_block_size = 16384; // faces (or vertices) summed on one thread
-  std::vector<Height_stretch_model> m_height_blocks;      // of active_best_height
   std::vector<double> m_u, m_v;
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
