@@ -602,9 +602,9 @@ private:
   /// 13 ms (in the tool; 19 ms in a process of its own), 6 ms so.
   void build_pattern()
   {
+    // each vertex's neighbours, itself included, in order
     std::vector<int> ring_begin(1, 0), rings;
     rings.reserve(8 * m_vertices.size());
-    Eigen::Index nonzeros = 0;
     for(int vertex : m_vertices)
     {
       const std::size_t begin = rings.size();
@@ -614,32 +614,34 @@ private:
       std::sort(rings.begin() + begin, rings.end());
       rings.erase(std::unique(rings.begin() + begin, rings.end()), rings.end());
       ring_begin.push_back(static_cast<int>(rings.size()));
-      const std::size_t k = ring_begin.size() - 2;
-      for(int column : {m_dof_x[vertex], m_dof_y[vertex]})
-        for(int i = ring_begin[k]; column >= 0 && i < ring_begin[k + 1]; ++i)
-          for(int row : {m_dof_x[rings[i]], m_dof_y[rings[i]]})
-            nonzeros += (row >= column) ? 1 : 0;
     }
+    // the unknowns are numbered in vertex order: the rows of column `column` of vertex
+    // `k` of m_vertices are those of its neighbours in order, from its own on
+    const auto for_each_row = [&](std::size_t k, int column, auto&& visit) {
+      for(int i = ring_begin[k]; i < ring_begin[k + 1]; ++i)
+        for(int row : {m_dof_x[rings[i]], m_dof_y[rings[i]]})
+          if(row >= column)
+            visit(row);
+    };
+    Eigen::Index nonzeros = 0;
+    for(std::size_t k = 0; k < m_vertices.size(); ++k)
+      for(int column : {m_dof_x[m_vertices[k]], m_dof_y[m_vertices[k]]})
+        if(column >= 0)
+          for_each_row(k, column, [&](int) { ++nonzeros; });
     m_matrix.resize(m_unknowns, m_unknowns);
     m_matrix.resizeNonZeros(nonzeros);
+    std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + nonzeros, 0.0);
     int* outer = m_matrix.outerIndexPtr();
     int* inner = m_matrix.innerIndexPtr();
-    std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + nonzeros, 0.0);
-    // the unknowns are numbered in vertex order: a column's rows are those of the
-    // neighbours in order, from its own on
     int entry = 0, column_index = 0;
     outer[0] = 0;
     for(std::size_t k = 0; k < m_vertices.size(); ++k)
       for(int column : {m_dof_x[m_vertices[k]], m_dof_y[m_vertices[k]]})
-      {
-        if(column < 0)
-          continue;
-        for(int i = ring_begin[k]; i < ring_begin[k + 1]; ++i)
-          for(int row : {m_dof_x[rings[i]], m_dof_y[rings[i]]})
-            if(row >= column)
-              inner[entry++] = row;
-        outer[++column_index] = entry;
-      }
+        if(column >= 0)
+        {
+          for_each_row(k, column, [&](int row) { inner[entry++] = row; });
+          outer[++column_index] = entry;
+        }
   }
 
   void face_dofs(int f, int dofs[6]) const
