@@ -3,13 +3,20 @@
 // built with TBB (CGAL's convention: CGAL_LINKED_WITH_TBB); a plain loop otherwise. The
 // body gets the index and a slot in [0, slots()) that no other iteration running at the
 // same time has, for scratch memory per thread. Two independent jobs can also run side
-// by side, or a loop beside a job of the calling thread.
+// by side, a loop beside a job of the calling thread, or a job on a thread of its own
+// while the calling thread goes on with its loops (Side_job).
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstddef>
+#include <exception>
+#include <functional>
 #include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -54,7 +61,7 @@ public:
 #ifdef CGAL_LINKED_WITH_TBB
     if(m_arena && n >= grain)
     {
-      m_arena->execute([&] {
+      isolated([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(1, grain / 4)),
                           [&](const tbb::blocked_range<std::size_t>& range) {
                             const int slot = tbb::this_task_arena::current_thread_index();
@@ -103,7 +110,7 @@ public:
 #ifdef CGAL_LINKED_WITH_TBB
     if(m_arena && m_slots > 1)
     {
-      m_arena->execute([&] {
+      isolated([&] {
         tbb::task_group group;
         group.run([&] {
           tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
@@ -139,11 +146,100 @@ public:
     second();
   }
 
+  /// Starts `job()` on a thread of the arena, if there is another one; false if not.
+  bool start_on_another_thread(std::function<void()> job) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_arena && m_slots > 1)
+    {
+      m_arena->enqueue(std::move(job));
+      return true;
+    }
+#endif
+    (void)job;
+    return false;
+  }
+
 private:
+#ifdef CGAL_LINKED_WITH_TBB
+  /// `work()` in the arena, its waits isolated: a thread that waits there for the others
+  /// only takes up the tasks of `work`, never a side job (which would hold it up).
+  template <class Work>
+  void isolated(const Work& work) const
+  {
+    m_arena->execute([&] { tbb::this_task_arena::isolate(work); });
+  }
+#endif
+
   int m_slots = 1;
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::task_arena> m_arena;
 #endif
+};
+
+/// A job that runs on another thread of a loop's arena while the calling thread goes on
+/// with its loops, which then have one thread less until the job ends. `join()` waits for
+/// it to end, or runs it on the calling thread if no thread has taken it up yet (always,
+/// with one thread), and rethrows what it threw. The job runs once, whoever runs it; if
+/// it is not joined, it is waited for if it has started and dropped if it has not.
+class Side_job
+{
+public:
+  Side_job(const Parallel_loop& loop, std::function<void()> job) : m_state(std::make_shared<State>())
+  {
+    m_state->job = std::move(job);
+    std::shared_ptr<State> state = m_state; // the task may outlive this object
+    loop.start_on_another_thread([state] { state->run_unless_taken(); });
+  }
+  Side_job(const Side_job&) = delete;
+  Side_job& operator=(const Side_job&) = delete;
+  ~Side_job()
+  {
+    if(m_state->taken.exchange(true))
+      m_state->wait();
+  }
+
+  void join()
+  {
+    m_state->run_unless_taken();
+    m_state->wait();
+    if(m_state->error)
+      std::rethrow_exception(std::exchange(m_state->error, nullptr));
+  }
+
+private:
+  struct State
+  {
+    std::function<void()> job;
+    std::atomic<bool> taken{false};
+    std::mutex mutex;
+    std::condition_variable ended_signal;
+    bool ended = false;
+    std::exception_ptr error;
+
+    void run_unless_taken()
+    {
+      if(taken.exchange(true))
+        return;
+      try
+      {
+        job();
+      }
+      catch(...)
+      {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ended = true;
+      ended_signal.notify_all();
+    }
+    void wait()
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      ended_signal.wait(lock, [this] { return ended; });
+    }
+  };
+  std::shared_ptr<State> m_state;
 };
 
 } // namespace Cylindrical
