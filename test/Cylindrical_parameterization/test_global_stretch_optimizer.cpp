@@ -3,7 +3,8 @@
 // a valid map with a lower energy and bit-exact boundary rows, the isometry of the
 // straight cylinder, the coarse-level calls inside the progressive method (its cascade of
 // levels), the final sweeps that revisit only where they gained, the conformal height
-// solved beside the progressive mesh, the batches of splits settled at once (independent,
+// solved beside the progressive mesh (or beside the first splits, which run at a
+// provisional height until it is known), the batches of splits settled at once (independent,
 // checked on a replay of their own, and the map of one split at a time), and the
 // progressive result below the linear map's stretch on every generated tube.
 #include <CGAL/Simple_cartesian.h>
@@ -379,16 +380,25 @@ struct Progressive_run
   std::string message;
   cyl::Cylindrical_map map;
   cyl::Progressive_statistics statistics;
+  std::vector<std::string> phases; // in the order they ended
 };
 
+/// The progressive method on `mesh` at `height` (0: its own choice, by `options`).
 Progressive_run run_progressive(const cyl::Tube_mesh& mesh, const cyl::Progressive_options& options, double height)
 {
   Progressive_run run;
   cyl::Progressive_parameterization method(mesh, options);
   run.map.height = height;
-  run.code = method.run(run.map, run.message, [](const char*) {});
+  run.code = method.run(run.map, run.message, [&run](const char* phase) { run.phases.push_back(phase); });
   run.statistics = method.statistics();
   return run;
+}
+
+::testing::AssertionResult same_maps(const cyl::Cylindrical_map& a, const cyl::Cylindrical_map& b)
+{
+  if(a.height != b.height || a.u != b.u || a.v != b.v || a.turns != b.turns)
+    return ::testing::AssertionFailure() << "the maps differ";
+  return ::testing::AssertionSuccess();
 }
 
 } // namespace
@@ -525,27 +535,51 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
     cyl::Progressive_options options;
     options.conformal_height = true;
     options.threads = threads;
-    cyl::Progressive_parameterization method(mesh, options);
-    cyl::Cylindrical_map map;
-    map.height = 0;
-    std::vector<std::string> phases;
-    std::string message;
-    ASSERT_EQ(method.run(map, message, [&phases](const char* phase) { phases.push_back(phase); }), SMP::OK)
-      << message;
-    EXPECT_EQ(method.statistics().heights.front(), modulus) << threads << " threads";
-    EXPECT_EQ(map.height, modulus) << threads << " threads";
-    ASSERT_GE(phases.size(), 2u);
+    const Progressive_run run = run_progressive(mesh, options, 0);
+    ASSERT_EQ(run.code, SMP::OK) << run.message;
+    EXPECT_EQ(run.statistics.heights.front(), modulus) << threads << " threads";
+    EXPECT_EQ(run.map.height, modulus) << threads << " threads";
+    ASSERT_GE(run.phases.size(), 2u);
     if(threads == 1)
-      EXPECT_EQ(phases[0] + " " + phases[1], "height progressive_mesh");
+      EXPECT_EQ(run.phases[0] + " " + run.phases[1], "height progressive_mesh");
 #ifdef CGAL_LINKED_WITH_TBB
     else
-      EXPECT_EQ(phases[0] + " " + phases[1], "progressive_mesh splits");
+      EXPECT_EQ(run.phases[0] + " " + run.phases[1], "progressive_mesh splits");
 #endif
-    maps.push_back(map);
+    maps.push_back(run.map);
   }
-  EXPECT_EQ(maps[0].u, maps[1].u);
-  EXPECT_EQ(maps[0].v, maps[1].v);
-  EXPECT_EQ(maps[0].turns, maps[1].turns);
+  EXPECT_TRUE(same_maps(maps[0], maps[1]));
+}
+
+TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheFirstSplitsReplacesTheProvisionalOne)
+{
+  // On a large mesh the first splits run at the modulus of a coarse level while the
+  // input's is solved; from the point of the split sequence where it replaces it, the
+  // map is at the input's modulus, bit for bit, and it is the same map on one thread
+  // (where the solve runs at that point) and on two.
+  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Spring, 3000);
+  const double modulus = cyl::conformal_height(mesh);
+  std::vector<cyl::Cylindrical_map> maps;
+  for(int threads : {1, 2})
+  {
+    cyl::Progressive_options options;
+    options.conformal_height = true;
+    options.threads = threads;
+    options.deferred_height_vertices = 0; // this small mesh counts as large
+    options.provisional_height_vertices = 100;
+    options.exact_height_fraction = 0.5;
+    const Progressive_run run = run_progressive(mesh, options, 0);
+    ASSERT_EQ(run.code, SMP::OK) << run.message;
+    const std::vector<double>& heights = run.statistics.heights;
+    ASSERT_EQ(heights.size(), 2u) << "the provisional height, then the input's modulus";
+    EXPECT_NE(heights.front(), modulus) << "a level of 100 vertices has a modulus of its own";
+    EXPECT_EQ(heights.back(), modulus) << threads << " threads";
+    EXPECT_EQ(run.map.height, modulus) << threads << " threads";
+    const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
+    EXPECT_TRUE(check.valid) << check.message;
+    maps.push_back(run.map);
+  }
+  EXPECT_TRUE(same_maps(maps[0], maps[1]));
 }
 
 namespace {
@@ -643,9 +677,7 @@ TEST(ProgressiveSplits, BatchesOfDisjointRegionsGiveTheMapOfOneSplitAtATime)
     EXPECT_LT(batched.statistics.split_batch_sizes.size(), splits / 4) << threads << " threads";
     EXPECT_TRUE(batches_are_independent(pm, batched.statistics.split_batch_sizes)) << threads << " threads";
     EXPECT_EQ(batched.statistics.exact_placements, one_at_a_time.statistics.exact_placements);
-    EXPECT_EQ(batched.map.u, one_at_a_time.map.u) << threads << " threads";
-    EXPECT_EQ(batched.map.v, one_at_a_time.map.v) << threads << " threads";
-    EXPECT_EQ(batched.map.turns, one_at_a_time.map.turns) << threads << " threads";
+    EXPECT_TRUE(same_maps(batched.map, one_at_a_time.map)) << threads << " threads";
   }
 }
 

@@ -89,6 +89,18 @@ struct Progressive_options
   /// the height is the input's conformal modulus (`map.height` is 0), solved while the
   /// progressive mesh is built, on a second thread if there is one: neither needs the other
   bool conformal_height = false;
+  /// conformal_height on a mesh of at least this many vertices, where the input's solve
+  /// takes longer than the progressive mesh: the solve starts with the method (beside the
+  /// renumbering) and goes on, on a second thread if there is one, while the first splits
+  /// are settled at the modulus of the level with `provisional_height_vertices` vertices;
+  /// once the active mesh has `exact_height_fraction` of the vertices, v is rescaled to
+  /// the input's modulus (a point of the split sequence: the same for any number of
+  /// threads; on one, the solve runs there). The provisional modulus
+  /// was 0.2 to 0.5 % from the input's on four scans of 250k to 625k vertices, and the
+  /// final stretch at most 0.04 % above that of the run at the input's modulus throughout.
+  int deferred_height_vertices = 200000;
+  int provisional_height_vertices = 50000;
+  double exact_height_fraction = 0.25;
   /// optimize_height with a height of 0 to start from: the start is the conformal modulus
   /// of the level of the progressive mesh with this many vertices (or of the input, if
   /// smaller), not of the input: the rounds on the height move it to the fixed point
@@ -149,8 +161,8 @@ class Progressive_parameterization
 
 public:
   Progressive_parameterization(const Tube_mesh& mesh, const Progressive_options& options)
-    : m_input(mesh), m_renumbered(renumber_breadth_first(mesh)), m_mesh(m_renumbered.mesh), m_options(options),
-      m_loop(options.threads), m_workspaces(m_loop.slots())
+    : m_input(mesh), m_options(options), m_loop(options.threads), m_exact_height_solve(start_exact_height_solve()),
+      m_renumbered(renumber_breadth_first(mesh)), m_mesh(m_renumbered.mesh), m_workspaces(m_loop.slots())
   {}
 
   /// Fills `map` (its height set by the caller, or 0 with `optimize_height`: the method
@@ -172,7 +184,21 @@ public:
                                       m_loop.run(n, [&body](std::size_t band, int) { body(band); }, 1);
                                     });
     };
-    if(m_options.conformal_height && !(m_height > 0))
+    const bool input_modulus = m_options.conformal_height && !(m_height > 0);
+    if(!input_modulus)
+      m_exact_height_solve.reset(); // the caller chose the height after all
+    if(input_modulus && m_exact_height_solve)
+    {
+      build();
+      m_height = conformal_height_of_level(m_options.provisional_height_vertices);
+      if(!(m_height > 0) || !std::isfinite(m_height))
+      {
+        m_exact_height_solve->join();
+        m_exact_height_solve.reset();
+        m_height = m_exact_height;
+      }
+    }
+    else if(input_modulus)
     {
       // of the input as it is: the same number as the linear map's conformal height
       const auto solve = [this] { m_height = Cylindrical::conformal_height(m_input); };
@@ -189,7 +215,7 @@ public:
       build();
     m_statistics.reached_prism = m_pm.reached_prism;
     if(!(m_height > 0) && m_options.optimize_height)
-      m_height = coarse_conformal_height();
+      m_height = conformal_height_of_level(m_options.start_height_vertices);
     if(!(m_height > 0) || !std::isfinite(m_height))
     {
       message = m_options.conformal_height
@@ -213,9 +239,26 @@ public:
     bool height_settled = !m_options.optimize_height;
     const std::size_t levels = m_options.global_level_steps.size();
     std::size_t level = 0; // of the global optimizer's cascade, the next to run
-    // whether `active` vertices call for a global pass, the height or a level of the cascade
+    const std::size_t exact_height_vertices = static_cast<std::size_t>(m_options.exact_height_fraction * nv);
+    const auto exact_height_due = [&](std::size_t active) {
+      return m_exact_height_solve && active >= exact_height_vertices;
+    };
+    // the input's modulus, once solved, in place of the provisional height
+    const auto take_exact_height = [&]() -> Error_code {
+      m_exact_height_solve->join();
+      m_exact_height_solve.reset();
+      if(!(m_exact_height > 0) || !std::isfinite(m_exact_height))
+      {
+        message = "the conformal modulus could not be computed";
+        return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+      }
+      set_height(m_exact_height);
+      return OK;
+    };
+    // whether `active` vertices call for the exact height, a global pass, the height or
+    // a level of the cascade
     const auto pass_due = [&](std::size_t active) {
-      return active > m_options.refresh_factor * vertices_at_last_pass ||
+      return exact_height_due(active) || active > m_options.refresh_factor * vertices_at_last_pass ||
              (!height_settled && active > static_cast<std::size_t>(m_options.height_settle_vertices)) ||
              (level < levels && active > cascade_level_vertices(level));
     };
@@ -233,6 +276,8 @@ public:
       if(code != OK)
         return code;
       const std::size_t active = m_replay->number_of_active_vertices();
+      if(exact_height_due(active) && (code = take_exact_height()) != OK)
+        return code;
       if(active > m_options.refresh_factor * vertices_at_last_pass)
       {
         update_height();
@@ -257,6 +302,8 @@ public:
       if(((last >> 10) << 10) >= first && !report_progress(0.9 * double(last) / double(splits)))
         return cancelled(message);
     }
+    if(m_exact_height_solve && (code = take_exact_height()) != OK)
+      return code;
     end_phase("splits");
 
     // Final passes: on a mesh smaller than the cascade's last level, the global optimizer
@@ -1028,11 +1075,22 @@ private:
     return active;
   }
 
-  /// The conformal modulus of the level with `start_height_vertices` vertices.
-  double coarse_conformal_height() const
+  /// A large input's conformal modulus, when `run()` is to solve it beside the first splits
+  /// (Progressive_options::deferred_height_vertices), started at once: beside the
+  /// renumbering, too.
+  std::unique_ptr<Side_job> start_exact_height_solve()
+  {
+    if(!m_options.conformal_height || m_input.number_of_vertices() < m_options.deferred_height_vertices)
+      return nullptr;
+    return std::make_unique<Side_job>(m_loop, [this] { m_exact_height = Cylindrical::conformal_height(m_input); });
+  }
+
+  /// The conformal modulus of the level of the progressive mesh with `vertices` vertices
+  /// (or of the finest, if it has fewer).
+  double conformal_height_of_level(int vertices) const
   {
     Progressive_mesh_replay level(m_pm);
-    while(!level.done() && level.number_of_active_vertices() < m_options.start_height_vertices)
+    while(!level.done() && level.number_of_active_vertices() < vertices)
       level.apply_next_split();
     std::vector<int> local;
     return conformal_height(active_mesh(level, local));
@@ -1093,9 +1151,12 @@ private:
   // Loop-subdivided by CGAL, 2 threads, the method alone: 8.9-9.9 s in the file's order,
   // 7.8-8.5 s renumbered; the same file shuffled: 11.8 s, 8.8 s renumbered).
   const Tube_mesh& m_input;
+  Progressive_options m_options;
+  Parallel_loop m_loop;
+  double m_exact_height = 0;                     // the input's modulus, when solved beside
+  std::unique_ptr<Side_job> m_exact_height_solve; // until it replaces the provisional height
   const Renumbered_tube m_renumbered;
   const Tube_mesh& m_mesh; // m_renumbered.mesh
-  Progressive_options m_options;
   Progressive_statistics m_statistics;
   double m_height = 1, m_area = 1, m_scale = 1;
   mutable int m_area_level_faces = -1; // of the level whose area m_area_of_level is
@@ -1105,7 +1166,6 @@ private:
   std::vector<int> m_offset;
   Progressive_mesh m_pm;
   std::unique_ptr<Progressive_mesh_replay> m_replay;
-  Parallel_loop m_loop;
   std::vector<Vertex_workspace> m_workspaces; // one per thread of m_loop
   std::vector<Pending_split> m_pending;       // the batch of splits under way
   Split_batcher m_batcher;                   // claims the next batch
