@@ -651,15 +651,10 @@ private:
     const Height_stretch_model model = m_loop.sum_blocks(
       faces, sum_block_size, Height_stretch_model(m_height, m_area),
       [&](std::size_t begin, std::size_t end, Height_stretch_model& partial) {
-        for(std::size_t f = begin; f < end; ++f)
-        {
-          if(!m_replay->is_active_face(static_cast<int>(f)))
-            continue;
-          const Triangle& t = m_replay->face(static_cast<int>(f));
-          const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-          if(!partial.add_face(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
-            return;
-        }
+        for_each_active_face(begin, end,
+                             [&](const std::array<Vec2, 3>& p, const auto& a, const auto& b, const auto& c) {
+                               return partial.add_face(p[0], p[1], p[2], a, b, c);
+                             });
       },
       [](Height_stretch_model& sum, const Height_stretch_model& block) { sum.add(block); });
     if(!model.valid())
@@ -1035,17 +1030,28 @@ private:
     return m_loop.sum_blocks(
       m_mesh.faces.size(), sum_block_size, 0.0,
       [&](std::size_t begin, std::size_t end, double& energy) {
-        for(std::size_t f = begin; f < end; ++f)
-        {
-          if(!m_replay->is_active_face(static_cast<int>(f)))
-            continue;
-          const Triangle& t = m_replay->face(static_cast<int>(f));
-          const std::array<Vec2, 3> p = unrolled_corners(static_cast<int>(f));
-          energy += symmetric_stretch_energy(p[0], p[1], p[2], m_mesh.points[t[0]], m_mesh.points[t[1]],
-                                             m_mesh.points[t[2]], scale);
-        }
+        for_each_active_face(begin, end,
+                             [&](const std::array<Vec2, 3>& p, const auto& a, const auto& b, const auto& c) {
+                               energy += symmetric_stretch_energy(p[0], p[1], p[2], a, b, c, scale);
+                               return true;
+                             });
       },
       [](double& sum, double block) { sum += block; });
+  }
+
+  /// `visit(corners, a, b, c)` for the active faces among `[begin, end)` in order, with
+  /// their unrolled corners and their points on the surface, until it returns false.
+  template <class Visit>
+  void for_each_active_face(std::size_t begin, std::size_t end, const Visit& visit) const
+  {
+    for(std::size_t f = begin; f < end; ++f)
+    {
+      if(!m_replay->is_active_face(static_cast<int>(f)))
+        continue;
+      const Triangle& t = m_replay->face(static_cast<int>(f));
+      if(!visit(unrolled_corners(static_cast<int>(f)), m_mesh.points[t[0]], m_mesh.points[t[1]], m_mesh.points[t[2]]))
+        return;
+    }
   }
 
   /// The active part of `replay` as a mesh of its own, faces in id order; `local[v]` is
