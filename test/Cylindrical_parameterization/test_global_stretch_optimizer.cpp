@@ -394,6 +394,20 @@ Progressive_run run_progressive(const cyl::Tube_mesh& mesh, const cyl::Progressi
   return run;
 }
 
+/// The progressive method at the input's conformal modulus, which it solves itself, on
+/// one thread and on two (in that order), `options` otherwise as given.
+std::vector<Progressive_run> runs_at_conformal_height(const cyl::Tube_mesh& mesh, cyl::Progressive_options options)
+{
+  std::vector<Progressive_run> runs;
+  options.conformal_height = true;
+  for(int threads : {1, 2})
+  {
+    options.threads = threads;
+    runs.push_back(run_progressive(mesh, options, 0));
+  }
+  return runs;
+}
+
 ::testing::AssertionResult same_maps(const cyl::Cylindrical_map& a, const cyl::Cylindrical_map& b)
 {
   if(a.height != b.height || a.u != b.u || a.v != b.v || a.turns != b.turns)
@@ -529,13 +543,10 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
   // the map; on one thread it is a phase of its own.
   const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Spring, 3000);
   const double modulus = cyl::conformal_height(mesh);
-  std::vector<cyl::Cylindrical_map> maps;
+  const std::vector<Progressive_run> runs = runs_at_conformal_height(mesh, cyl::Progressive_options());
   for(int threads : {1, 2})
   {
-    cyl::Progressive_options options;
-    options.conformal_height = true;
-    options.threads = threads;
-    const Progressive_run run = run_progressive(mesh, options, 0);
+    const Progressive_run& run = runs[threads - 1];
     ASSERT_EQ(run.code, SMP::OK) << run.message;
     EXPECT_EQ(run.statistics.heights.front(), modulus) << threads << " threads";
     EXPECT_EQ(run.map.height, modulus) << threads << " threads";
@@ -546,9 +557,8 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
     else
       EXPECT_EQ(run.phases[0] + " " + run.phases[1], "progressive_mesh splits");
 #endif
-    maps.push_back(run.map);
   }
-  EXPECT_TRUE(same_maps(maps[0], maps[1]));
+  EXPECT_TRUE(same_maps(runs[0].map, runs[1].map));
 }
 
 TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheFirstSplitsReplacesTheProvisionalOne)
@@ -559,16 +569,14 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheFirstSplitsReplacesTh
   // (where the solve runs at that point) and on two.
   const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Spring, 3000);
   const double modulus = cyl::conformal_height(mesh);
-  std::vector<cyl::Cylindrical_map> maps;
+  cyl::Progressive_options options;
+  options.deferred_height_vertices = 0; // this small mesh counts as large
+  options.provisional_height_vertices = 100;
+  options.exact_height_fraction = 0.5;
+  const std::vector<Progressive_run> runs = runs_at_conformal_height(mesh, options);
   for(int threads : {1, 2})
   {
-    cyl::Progressive_options options;
-    options.conformal_height = true;
-    options.threads = threads;
-    options.deferred_height_vertices = 0; // this small mesh counts as large
-    options.provisional_height_vertices = 100;
-    options.exact_height_fraction = 0.5;
-    const Progressive_run run = run_progressive(mesh, options, 0);
+    const Progressive_run& run = runs[threads - 1];
     ASSERT_EQ(run.code, SMP::OK) << run.message;
     const std::vector<double>& heights = run.statistics.heights;
     ASSERT_EQ(heights.size(), 2u) << "the provisional height, then the input's modulus";
@@ -577,9 +585,8 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheFirstSplitsReplacesTh
     EXPECT_EQ(run.map.height, modulus) << threads << " threads";
     const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
     EXPECT_TRUE(check.valid) << check.message;
-    maps.push_back(run.map);
   }
-  EXPECT_TRUE(same_maps(maps[0], maps[1]));
+  EXPECT_TRUE(same_maps(runs[0].map, runs[1].map));
 }
 
 namespace {
