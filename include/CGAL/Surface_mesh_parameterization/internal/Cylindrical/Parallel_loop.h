@@ -2,9 +2,9 @@
 // caller's thread count holds whatever else the process runs), when the package is
 // built with TBB (CGAL's convention: CGAL_LINKED_WITH_TBB); a plain loop otherwise. The
 // body gets the index and a slot in [0, slots()) that no other iteration running at the
-// same time has, for scratch memory per thread. Two independent jobs can also run side
-// by side, a loop beside a job of the calling thread, or a job on a thread of its own
-// while the calling thread goes on with its loops (Side_job).
+// same time has, for scratch memory per thread. A loop can also run beside a job of the
+// calling thread, or a job on a thread of its own while the calling thread goes on with
+// its loops (Side_job).
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_PARALLEL_LOOP_H
 
@@ -22,7 +22,6 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 #include <tbb/task_arena.h>
 #endif
@@ -130,34 +129,14 @@ public:
     side();
   }
 
-  /// `first()` and `second()`, at the same time when there are two threads or more (an
-  /// exception of either is rethrown here), else one after the other.
-  template <class First, class Second>
-  void run_side_by_side(const First& first, const Second& second) const
+  /// Starts `job()` on a thread of the arena, if there is another one; else does nothing.
+  void start_on_another_thread(std::function<void()> job) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
     if(m_arena && m_slots > 1)
-    {
-      m_arena->execute([&] { tbb::parallel_invoke(first, second); });
-      return;
-    }
-#endif
-    first();
-    second();
-  }
-
-  /// Starts `job()` on a thread of the arena, if there is another one; false if not.
-  bool start_on_another_thread(std::function<void()> job) const
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    if(m_arena && m_slots > 1)
-    {
       m_arena->enqueue(std::move(job));
-      return true;
-    }
 #endif
     (void)job;
-    return false;
   }
 
 private:

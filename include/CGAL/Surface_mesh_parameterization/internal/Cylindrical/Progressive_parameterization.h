@@ -86,18 +86,19 @@ struct Progressive_options
   /// start; before every global pass, between rounds of the global optimizer and before
   /// every final sweep, h becomes the exact minimizer of the stretch of the current map.
   bool optimize_height = false;
-  /// the height is the input's conformal modulus (`map.height` is 0), solved while the
-  /// progressive mesh is built, on a second thread if there is one: neither needs the other
+  /// the height is the input's conformal modulus (`map.height` is 0), solved from the
+  /// method's construction on, on a second thread if there is one, while the progressive
+  /// mesh is built: neither needs the other
   bool conformal_height = false;
   /// conformal_height on a mesh of at least this many vertices, where the input's solve
-  /// takes longer than the progressive mesh: the solve starts with the method (beside the
-  /// renumbering) and goes on, on a second thread if there is one, while the first splits
-  /// are settled at the modulus of the level with `provisional_height_vertices` vertices;
-  /// once the active mesh has `exact_height_fraction` of the vertices, v is rescaled to
-  /// the input's modulus (a point of the split sequence: the same for any number of
-  /// threads; on one, the solve runs there). The provisional modulus
-  /// was 0.2 to 0.5 % from the input's on four scans of 250k to 625k vertices, and the
-  /// final stretch at most 0.04 % above that of the run at the input's modulus throughout.
+  /// takes longer than the progressive mesh: the solve goes on, on a second thread if
+  /// there is one, while the first splits are settled at the modulus of the level with
+  /// `provisional_height_vertices` vertices; once the active mesh has
+  /// `exact_height_fraction` of the vertices, v is rescaled to the input's modulus (a
+  /// point of the split sequence: the same for any number of threads; on one, the solve
+  /// runs there). The provisional modulus was 0.2 to 0.5 % from the input's on four scans
+  /// of 250k to 625k vertices, and the final stretch at most 0.04 % above that of the run
+  /// at the input's modulus throughout.
   int deferred_height_vertices = 200000;
   int provisional_height_vertices = 50000;
   double exact_height_fraction = 0.25;
@@ -186,33 +187,29 @@ public:
     };
     const bool input_modulus = m_options.conformal_height && !(m_height > 0);
     if(!input_modulus)
+    {
       m_exact_height_solve.reset(); // the caller chose the height after all
-    if(input_modulus && m_exact_height_solve)
+      build();
+    }
+    else if(nv >= m_options.deferred_height_vertices)
     {
       build();
+      // until the input's modulus replaces it in the splits
       m_height = conformal_height_of_level(m_options.provisional_height_vertices);
       if(!(m_height > 0) || !std::isfinite(m_height))
-      {
-        m_exact_height_solve->join();
-        m_exact_height_solve.reset();
-        m_height = m_exact_height;
-      }
+        m_height = input_conformal_height();
     }
-    else if(input_modulus)
+    else if(m_loop.slots() > 1)
     {
-      // of the input as it is: the same number as the linear map's conformal height
-      const auto solve = [this] { m_height = Cylindrical::conformal_height(m_input); };
-      if(m_loop.slots() > 1)
-        m_loop.run_side_by_side(build, solve); // the phase "progressive_mesh" holds both
-      else
-      {
-        solve();
-        end_phase("height");
-        build();
-      }
+      build(); // beside the solve: the phase "progressive_mesh" holds both
+      m_height = input_conformal_height();
     }
     else
+    {
+      m_height = input_conformal_height();
+      end_phase("height");
       build();
+    }
     m_statistics.reached_prism = m_pm.reached_prism;
     if(!(m_height > 0) && m_options.optimize_height)
       m_height = conformal_height_of_level(m_options.start_height_vertices);
@@ -245,14 +242,13 @@ public:
     };
     // the input's modulus, once solved, in place of the provisional height
     const auto take_exact_height = [&]() -> Error_code {
-      m_exact_height_solve->join();
-      m_exact_height_solve.reset();
-      if(!(m_exact_height > 0) || !std::isfinite(m_exact_height))
+      const double h = input_conformal_height();
+      if(!(h > 0) || !std::isfinite(h))
       {
         message = "the conformal modulus could not be computed";
         return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
       }
-      set_height(m_exact_height);
+      set_height(h);
       return OK;
     };
     // whether `active` vertices call for the exact height, a global pass, the height or
@@ -1081,14 +1077,24 @@ private:
     return active;
   }
 
-  /// A large input's conformal modulus, when `run()` is to solve it beside the first splits
-  /// (Progressive_options::deferred_height_vertices), started at once: beside the
-  /// renumbering, too.
+  /// The input's conformal modulus, when `run()` is to solve it, started at once (beside
+  /// the renumbering, too): of the input as it is, the same number as the linear map's.
   std::unique_ptr<Side_job> start_exact_height_solve()
   {
-    if(!m_options.conformal_height || m_input.number_of_vertices() < m_options.deferred_height_vertices)
+    if(!m_options.conformal_height)
       return nullptr;
     return std::make_unique<Side_job>(m_loop, [this] { m_exact_height = Cylindrical::conformal_height(m_input); });
+  }
+
+  /// The input's conformal modulus: that of the solve started with the method, waited for
+  /// (or run here, if no thread has taken it up), which is then done with.
+  double input_conformal_height()
+  {
+    if(!m_exact_height_solve)
+      return Cylindrical::conformal_height(m_input); // a second run()
+    m_exact_height_solve->join();
+    m_exact_height_solve.reset();
+    return m_exact_height;
   }
 
   /// The conformal modulus of the level of the progressive mesh with `vertices` vertices
@@ -1159,8 +1165,8 @@ private:
   const Tube_mesh& m_input;
   Progressive_options m_options;
   Parallel_loop m_loop;
-  double m_exact_height = 0;                     // the input's modulus, when solved beside
-  std::unique_ptr<Side_job> m_exact_height_solve; // until it replaces the provisional height
+  double m_exact_height = 0;                     // the input's modulus, solved beside
+  std::unique_ptr<Side_job> m_exact_height_solve; // until run() takes its result
   const Renumbered_tube m_renumbered;
   const Tube_mesh& m_mesh; // m_renumbered.mesh
   Progressive_statistics m_statistics;
