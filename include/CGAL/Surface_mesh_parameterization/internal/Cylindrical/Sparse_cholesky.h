@@ -1,10 +1,13 @@
 // Sparse Cholesky for the symmetric positive definite matrices of the package (the
 // Laplacians of the linear map, the Newton systems of the global optimizer): CHOLMOD's
 // supernodal factorization when the build found SuiteSparse (several times faster on
-// large meshes), Eigen's SimplicialLDLT otherwise. A sequence of matrices of one pattern
-// is analyzed once (the fill-reducing ordering is the costly part) and refactorized.
+// large meshes), Eigen's SimplicialLDLT otherwise and on small systems. A sequence of
+// matrices of one pattern is analyzed once (the fill-reducing ordering is the costly
+// part) and refactorized.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
+
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -26,10 +29,11 @@ public:
   using Vector = Eigen::VectorXd;
 
   /// Which factorization. `Default` is the package's choice for large Laplacians. On
-  /// small systems Eigen's simplicial LLT is faster: at 16k unknowns (the global
-  /// optimizer's Newton systems) it refactorizes four times faster than CHOLMOD's
+  /// small systems Eigen's simplicial factorization is faster: at 16k unknowns (the global
+  /// optimizer's Newton systems) it refactorizes two to four times faster than CHOLMOD's
   /// supernodal LLT, whose supernodes are too small there to pay for their dense kernels;
-  /// at 50k, 1.4 times.
+  /// at 50k, 1.4 times. It is the LDLT form, with the pivots checked positive: the same
+  /// test of definiteness as LLT's, without a square root per column (12 % faster).
   enum Method { Default, Simplicial };
 
   explicit Sparse_cholesky(Method method = Default) : m_method(method) {}
@@ -44,10 +48,10 @@ public:
     if(m_method == Simplicial)
     {
       m_simplicial.compute(a);
-      return m_simplicial.info() == Eigen::Success;
+      return positive_definite(m_simplicial);
     }
     m_solver.compute(a);
-    return m_solver.info() == Eigen::Success;
+    return positive_definite(m_solver);
   }
 
   /// Computes the ordering and the symbolic factorization of the pattern of `a` (its
@@ -71,10 +75,10 @@ public:
     if(m_method == Simplicial)
     {
       m_simplicial.factorize(a);
-      return m_simplicial.info() == Eigen::Success;
+      return positive_definite(m_simplicial);
     }
     m_solver.factorize(a);
-    return m_solver.info() == Eigen::Success;
+    return positive_definite(m_solver);
   }
 
   bool solve(const Vector& b, Vector& x) const
@@ -99,30 +103,45 @@ public:
       const cholmod_common& c = const_cast<Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower>&>(m_solver).cholmod();
       return c.fl / (std::max)(1.0, 4 * c.lnz);
     }
-    return structure_ratio(m_simplicial.matrixL().nestedExpression());
+    return structure_ratio(m_simplicial);
 #else
-    return m_method == Simplicial ? structure_ratio(m_simplicial.matrixL().nestedExpression())
-                                  : structure_ratio(m_solver.matrixL().nestedExpression());
+    return structure_ratio(m_method == Simplicial ? m_simplicial : m_solver);
 #endif
   }
 
   static const char* name()
   {
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
-    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLLT below";
+    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLDLT below";
 #else
     return "Eigen SimplicialLDLT";
 #endif
   }
 
 private:
-  // sum of the squared column counts of the factor `l` (its flops) over 4 nnz(l)
-  static double structure_ratio(const Matrix& l)
+  using Simplicial_factor = Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Block_amd_ordering<int>>;
+
+  // LDLT succeeds on any matrix without a zero pivot; positive pivots make it LLT's test
+  static bool positive_definite(const Simplicial_factor& factor)
   {
+    return factor.info() == Eigen::Success && (factor.vectorD().size() == 0 || factor.vectorD().minCoeff() > 0);
+  }
+#ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
+  static bool positive_definite(const Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower>& factor)
+  {
+    return factor.info() == Eigen::Success;
+  }
+#endif
+
+  // sum of the squared column counts of the factor (its flops) over 4 nnz: L's strict
+  // lower triangle is stored, each column counts its diagonal too
+  static double structure_ratio(const Simplicial_factor& factor)
+  {
+    const Matrix& l = factor.matrixL().nestedExpression();
     double flops = 0, nonzeros = 0;
     for(Eigen::Index j = 0; j < l.outerSize(); ++j)
     {
-      const double c = static_cast<double>(l.outerIndexPtr()[j + 1] - l.outerIndexPtr()[j]);
+      const double c = static_cast<double>(l.outerIndexPtr()[j + 1] - l.outerIndexPtr()[j]) + 1;
       flops += c * c;
       nonzeros += c;
     }
@@ -133,9 +152,9 @@ private:
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_solver;
 #else
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
+  Simplicial_factor m_solver;
 #endif
-  Eigen::SimplicialLLT<Matrix, Eigen::Lower> m_simplicial;
+  Simplicial_factor m_simplicial;
 };
 
 } // namespace Cylindrical

@@ -1,0 +1,105 @@
+// The fill-reducing ordering of the package's simplicial Cholesky factorizations: Eigen's
+// approximate minimum degree, run on the graph of the matrix's blocks. The global
+// optimizer's Newton matrix has the two unknowns of a vertex next to each other with the
+// same column pattern; AMD on that graph, one node per vertex, orders a quarter of the
+// nonzeros and gives each vertex's unknowns consecutive pivots (the fill is that of AMD on
+// the mesh). Eigen's own AMD functor also symmetrizes its input, which the factorization
+// passes symmetric already: at 16k unknowns the two took 10 ms of an analysis of 29 ms.
+#ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_AMD_ORDERING_H
+#define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_AMD_ORDERING_H
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_parameterization {
+namespace internal {
+namespace Cylindrical {
+
+/// An ordering functor for Eigen's simplicial Cholesky (its `_Ordering` parameter): AMD
+/// on the quotient graph of runs of consecutive columns with the same pattern (a vertex's
+/// unknowns), expanded back to columns. \pre the pattern given is symmetric, with its
+/// diagonal (what `SimplicialCholeskyBase::ordering` passes).
+template <typename StorageIndex>
+class Block_amd_ordering
+{
+public:
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, StorageIndex>;
+
+  template <typename MatrixType>
+  void operator()(const MatrixType& symmetric, PermutationType& inverse_permutation) const
+  {
+    const StorageIndex n = static_cast<StorageIndex>(symmetric.cols());
+    const StorageIndex* inner = symmetric.innerIndexPtr();
+    const auto same_pattern = [&](StorageIndex a, StorageIndex b) {
+      return column_size(symmetric, a) == column_size(symmetric, b) &&
+             std::equal(inner + begin(symmetric, a), inner + end(symmetric, a), inner + begin(symmetric, b));
+    };
+    // block_of[j]: the block of column j; first_column[b]: its first column (and one past the last)
+    std::vector<StorageIndex> block_of(n), first_column;
+    first_column.reserve(n + 1);
+    for(StorageIndex j = 0; j < n; ++j)
+    {
+      if(j == 0 || !same_pattern(j - 1, j))
+        first_column.push_back(j);
+      block_of[j] = static_cast<StorageIndex>(first_column.size()) - 1;
+    }
+    const StorageIndex blocks = static_cast<StorageIndex>(first_column.size());
+    first_column.push_back(n);
+
+    // The blocks' graph: the rows of a block's first column, one per block. Rows are
+    // sorted, and a block's columns are consecutive, so repeats are adjacent.
+    Eigen::SparseMatrix<double, Eigen::ColMajor, StorageIndex> graph(blocks, blocks);
+    graph.resizeNonZeros(static_cast<Eigen::Index>(symmetric.nonZeros()));
+    StorageIndex* graph_outer = graph.outerIndexPtr();
+    StorageIndex* graph_inner = graph.innerIndexPtr();
+    StorageIndex entries = 0;
+    graph_outer[0] = 0;
+    for(StorageIndex b = 0; b < blocks; ++b)
+    {
+      const StorageIndex j = first_column[b];
+      for(StorageIndex p = begin(symmetric, j); p < end(symmetric, j); ++p)
+      {
+        const StorageIndex row_block = block_of[inner[p]];
+        if(entries == graph_outer[b] || graph_inner[entries - 1] != row_block)
+          graph_inner[entries++] = row_block;
+      }
+      graph_outer[b + 1] = entries;
+    }
+    graph.resizeNonZeros(entries);
+    std::fill(graph.valuePtr(), graph.valuePtr() + entries, 0.0);
+
+    PermutationType block_order;
+    Eigen::internal::minimum_degree_ordering(graph, block_order); // block_order[k]: the k-th pivot
+
+    inverse_permutation.resize(n);
+    StorageIndex k = 0;
+    for(StorageIndex i = 0; i < blocks; ++i)
+    {
+      const StorageIndex b = block_order.indices()[i];
+      for(StorageIndex j = first_column[b]; j < first_column[b + 1]; ++j)
+        inverse_permutation.indices()[k++] = j;
+    }
+  }
+
+private:
+  template <typename MatrixType>
+  static StorageIndex begin(const MatrixType& m, StorageIndex j) { return m.outerIndexPtr()[j]; }
+  template <typename MatrixType>
+  static StorageIndex end(const MatrixType& m, StorageIndex j)
+  {
+    return m.isCompressed() ? m.outerIndexPtr()[j + 1] : m.outerIndexPtr()[j] + m.innerNonZeroPtr()[j];
+  }
+  template <typename MatrixType>
+  static StorageIndex column_size(const MatrixType& m, StorageIndex j) { return end(m, j) - begin(m, j); }
+};
+
+} // namespace Cylindrical
+} // namespace internal
+} // namespace Surface_mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_AMD_ORDERING_H

@@ -1,0 +1,179 @@
+// Tests of the package's sparse Cholesky (Sparse_cholesky.h) and of its fill-reducing
+// ordering (Block_amd_ordering.h), on matrices shaped like the global optimizer's Newton
+// systems: two unknowns per interior vertex and one per boundary vertex, each face a dense
+// positive semidefinite block over its unknowns, the vertices in a random order.
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace {
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+namespace CI = SMP::internal::Cylindrical;
+using Mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+using Matrix = Eigen::SparseMatrix<double>;
+
+struct Block_system
+{
+  Matrix lower;                      // the lower triangle
+  std::vector<int> first_unknown;    // of each vertex, in the matrix's numbering
+  std::vector<int> unknowns;         // of each vertex: 1 or 2
+};
+
+// Each face adds G^T G for a random 6x6 G over its unknowns, the diagonal adds 1e-3.
+Block_system newton_like_system(SMP::Tube_shape shape, int faces, unsigned seed)
+{
+  Mesh mesh;
+  SMP::make_tube(shape, faces, mesh);
+  const int nv = static_cast<int>(num_vertices(mesh));
+  std::vector<int> order(nv);
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 random(seed);
+  std::shuffle(order.begin(), order.end(), random);
+
+  Block_system s;
+  s.first_unknown.assign(nv, 0);
+  s.unknowns.assign(nv, 0);
+  for(Mesh::Vertex_index v : vertices(mesh))
+    s.unknowns[v] = mesh.is_border(v) ? 1 : 2;
+  int n = 0;
+  for(int k = 0; k < nv; ++k)
+  {
+    s.first_unknown[order[k]] = n;
+    n += s.unknowns[order[k]];
+  }
+  std::uniform_real_distribution<double> entry(-1, 1);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    std::vector<int> dofs;
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, mesh), mesh))
+      for(int d = 0; d < s.unknowns[v]; ++d)
+        dofs.push_back(s.first_unknown[v] + d);
+    Eigen::MatrixXd g(dofs.size(), dofs.size());
+    for(Eigen::Index i = 0; i < g.size(); ++i)
+      g.data()[i] = entry(random);
+    const Eigen::MatrixXd block = g.transpose() * g;
+    for(std::size_t a = 0; a < dofs.size(); ++a)
+      for(std::size_t b = 0; b < dofs.size(); ++b)
+        if(dofs[a] >= dofs[b])
+          triplets.emplace_back(dofs[a], dofs[b], block(a, b));
+  }
+  for(int i = 0; i < n; ++i)
+    triplets.emplace_back(i, i, 1e-3);
+  s.lower.resize(n, n);
+  s.lower.setFromTriplets(triplets.begin(), triplets.end());
+  return s;
+}
+
+template <class Ordering>
+Eigen::Index factor_nonzeros(const Matrix& lower)
+{
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Ordering> factor(lower);
+  EXPECT_EQ(factor.info(), Eigen::Success);
+  return factor.matrixL().nestedExpression().nonZeros();
+}
+
+} // namespace
+
+// The ordering is a permutation that gives a vertex's unknowns consecutive pivots, in
+// their order, and it reduces the fill as much as Eigen's AMD on all the unknowns does.
+TEST(BlockAmdOrdering, KeepsEachVertexsUnknownsTogetherAndReducesTheFill)
+{
+  for(SMP::Tube_shape shape : {SMP::Tube_shape::Straight, SMP::Tube_shape::Knot})
+  {
+    const Block_system s = newton_like_system(shape, 1500, 7);
+    const Matrix full = s.lower.selfadjointView<Eigen::Lower>();
+    CI::Block_amd_ordering<int>::PermutationType pivots; // pivots[k]: the unknown eliminated k-th
+    CI::Block_amd_ordering<int>()(full, pivots);
+    const Eigen::Index n = full.cols();
+    ASSERT_EQ(pivots.size(), n);
+    std::vector<int> position(n, -1);
+    for(Eigen::Index k = 0; k < n; ++k)
+    {
+      const int j = pivots.indices()[k];
+      ASSERT_TRUE(j >= 0 && j < n);
+      ASSERT_EQ(position[j], -1) << "unknown " << j << " twice";
+      position[j] = static_cast<int>(k);
+    }
+    for(std::size_t v = 0; v < s.unknowns.size(); ++v)
+      if(s.unknowns[v] == 2)
+        EXPECT_EQ(position[s.first_unknown[v] + 1], position[s.first_unknown[v]] + 1) << "vertex " << v;
+
+    const Eigen::Index block_fill = factor_nonzeros<CI::Block_amd_ordering<int>>(s.lower);
+    const Eigen::Index amd_fill = factor_nonzeros<Eigen::AMDOrdering<int>>(s.lower);
+    const Eigen::Index natural_fill = factor_nonzeros<Eigen::NaturalOrdering<int>>(s.lower);
+    EXPECT_LE(block_fill, 1.05 * amd_fill);
+    EXPECT_LT(block_fill, 0.25 * natural_fill); // the vertices are in a random order
+  }
+}
+
+// A Laplacian has no two columns alike: the ordering is Eigen's AMD of the same pattern.
+TEST(BlockAmdOrdering, OnAMatrixWithoutBlocksIsAmd)
+{
+  Mesh mesh;
+  SMP::make_tube(SMP::Tube_shape::Bent, 2000, mesh);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for(Mesh::Vertex_index v : vertices(mesh))
+  {
+    triplets.emplace_back(v, v, 8.0);
+    for(Mesh::Vertex_index w : vertices_around_target(halfedge(v, mesh), mesh))
+      if(w > v)
+        triplets.emplace_back(w, v, -1.0);
+  }
+  Matrix lower(num_vertices(mesh), num_vertices(mesh));
+  lower.setFromTriplets(triplets.begin(), triplets.end());
+  const Matrix full = lower.selfadjointView<Eigen::Lower>();
+  CI::Block_amd_ordering<int>::PermutationType block, amd;
+  CI::Block_amd_ordering<int>()(full, block);
+  Eigen::AMDOrdering<int>()(full, amd);
+  EXPECT_TRUE(block.indices() == amd.indices());
+}
+
+// The simplicial path solves, refactorizes a new matrix of the same pattern, and reports a
+// matrix that is not positive definite as the Cholesky factorization would: LDLT itself
+// succeeds on any matrix without a zero pivot.
+TEST(SparseCholesky, SimplicialSolvesAndRefusesIndefiniteMatrices)
+{
+  const Block_system s = newton_like_system(SMP::Tube_shape::Spring, 2000, 11);
+  const Eigen::Index n = s.lower.rows();
+  const Matrix full = s.lower.selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 1);
+  CI::Sparse_cholesky factor(CI::Sparse_cholesky::Simplicial);
+  factor.analyze(s.lower);
+  ASSERT_TRUE(factor.refactorize(s.lower));
+  Eigen::VectorXd x;
+  ASSERT_TRUE(factor.solve(b, x));
+  EXPECT_LT((full * x - b).norm(), 1e-9 * b.norm());
+
+  Matrix shifted = s.lower; // the same pattern, another matrix
+  for(Eigen::Index i = 0; i < n; ++i)
+    shifted.coeffRef(i, i) += 2.0;
+  ASSERT_TRUE(factor.refactorize(shifted));
+  ASSERT_TRUE(factor.solve(b, x));
+  const Matrix shifted_full = shifted.selfadjointView<Eigen::Lower>();
+  EXPECT_LT((shifted_full * x - b).norm(), 1e-9 * b.norm());
+
+  Matrix indefinite = s.lower; // one negative eigenvalue at least: a diagonal entry below 0
+  indefinite.coeffRef(n / 2, n / 2) = -1.0;
+  EXPECT_FALSE(factor.refactorize(indefinite));
+  CI::Sparse_cholesky fresh(CI::Sparse_cholesky::Simplicial);
+  EXPECT_FALSE(fresh.factorize(indefinite));
+  Matrix two_by_two(2, 2); // [[1, 2], [2, 1]]: eigenvalues 3 and -1, pivots 1 and -3
+  two_by_two.insert(0, 0) = 1;
+  two_by_two.insert(1, 0) = 2;
+  two_by_two.insert(1, 1) = 1;
+  EXPECT_FALSE(fresh.factorize(two_by_two));
+  EXPECT_TRUE(factor.refactorize(shifted)); // and the object works again after a refusal
+}
