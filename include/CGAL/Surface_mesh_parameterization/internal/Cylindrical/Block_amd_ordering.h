@@ -4,7 +4,8 @@
 // same column pattern; AMD on that graph, one node per vertex, orders a quarter of the
 // nonzeros and gives each vertex's unknowns consecutive pivots (the fill is that of AMD on
 // the mesh). Eigen's own AMD functor also symmetrizes its input, which the factorization
-// passes symmetric already: at 16k unknowns the two took 10 ms of an analysis of 29 ms.
+// passes symmetric already. Both skipped, the analysis at 16k unknowns (the 8000-vertex
+// level of the 52k armadillo, in the method) takes 13.5 ms instead of 29 ms.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_AMD_ORDERING_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_AMD_ORDERING_H
 
