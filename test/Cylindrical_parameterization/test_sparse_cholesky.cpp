@@ -1,11 +1,14 @@
-// Tests of the package's sparse Cholesky (Sparse_cholesky.h) and of its fill-reducing
-// ordering (Block_amd_ordering.h), on matrices shaped like the global optimizer's Newton
-// systems: two unknowns per interior vertex and one per boundary vertex, each face a dense
-// positive semidefinite block over its unknowns, the vertices in a random order.
+// Tests of the package's sparse Cholesky (Sparse_cholesky.h), of its fill-reducing
+// ordering (Block_amd_ordering.h) and of its factorization in 2x2 blocks (Block_ldlt.h), on
+// matrices shaped like the global optimizer's Newton systems: two unknowns per interior
+// vertex and one per boundary vertex, each face a dense positive semidefinite block over
+// its unknowns, the vertices in a random order. The oracles are Eigen's dense Cholesky and
+// the residual of the matrix itself.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_ldlt.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
 
 #include <Eigen/Dense>
@@ -13,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -85,6 +89,23 @@ Eigen::Index factor_nonzeros(const Matrix& lower)
   return factor.matrixL().nestedExpression().nonZeros();
 }
 
+Matrix graph_laplacian(SMP::Tube_shape shape, int faces)
+{
+  Mesh mesh;
+  SMP::make_tube(shape, faces, mesh);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for(Mesh::Vertex_index v : vertices(mesh))
+  {
+    triplets.emplace_back(v, v, 8.0);
+    for(Mesh::Vertex_index w : vertices_around_target(halfedge(v, mesh), mesh))
+      if(w > v)
+        triplets.emplace_back(w, v, -1.0);
+  }
+  Matrix lower(num_vertices(mesh), num_vertices(mesh));
+  lower.setFromTriplets(triplets.begin(), triplets.end());
+  return lower;
+}
+
 } // namespace
 
 // The ordering is a permutation that gives a vertex's unknowns consecutive pivots, in
@@ -122,18 +143,7 @@ TEST(BlockAmdOrdering, KeepsEachVertexsUnknownsTogetherAndReducesTheFill)
 // A Laplacian has no two columns alike: the ordering is Eigen's AMD of the same pattern.
 TEST(BlockAmdOrdering, OnAMatrixWithoutBlocksIsAmd)
 {
-  Mesh mesh;
-  SMP::make_tube(SMP::Tube_shape::Bent, 2000, mesh);
-  std::vector<Eigen::Triplet<double>> triplets;
-  for(Mesh::Vertex_index v : vertices(mesh))
-  {
-    triplets.emplace_back(v, v, 8.0);
-    for(Mesh::Vertex_index w : vertices_around_target(halfedge(v, mesh), mesh))
-      if(w > v)
-        triplets.emplace_back(w, v, -1.0);
-  }
-  Matrix lower(num_vertices(mesh), num_vertices(mesh));
-  lower.setFromTriplets(triplets.begin(), triplets.end());
+  const Matrix lower = graph_laplacian(SMP::Tube_shape::Bent, 2000);
   const Matrix full = lower.selfadjointView<Eigen::Lower>();
   CI::Block_amd_ordering<int>::PermutationType block, amd;
   CI::Block_amd_ordering<int>()(full, block);
@@ -176,4 +186,97 @@ TEST(SparseCholesky, SimplicialSolvesAndRefusesIndefiniteMatrices)
   two_by_two.insert(1, 1) = 1;
   EXPECT_FALSE(fresh.factorize(two_by_two));
   EXPECT_TRUE(factor.refactorize(shifted)); // and the object works again after a refusal
+}
+
+// The factorization in blocks gives the solution of a dense Cholesky factorization, pairs
+// each interior vertex's unknowns (one block per vertex), and stores what the scalar
+// factor of the same ordering does.
+TEST(BlockLdlt, SolvesAsADenseCholeskyAndPairsAVertexsUnknowns)
+{
+  for(SMP::Tube_shape shape : {SMP::Tube_shape::Straight, SMP::Tube_shape::Knot})
+  {
+    const Block_system s = newton_like_system(shape, 400, 5);
+    const Eigen::Index n = s.lower.rows();
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(s.lower).selfadjointView<Eigen::Lower>();
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2);
+    const Eigen::VectorXd expected = dense.llt().solve(b);
+
+    CI::Block_ldlt factor;
+    factor.analyze(s.lower);
+    EXPECT_EQ(factor.blocks(), static_cast<int>(s.unknowns.size()));
+    ASSERT_TRUE(factor.factorize(s.lower));
+    Eigen::VectorXd x;
+    ASSERT_TRUE(factor.solve(b, x));
+    EXPECT_LT((x - expected).norm(), 1e-9 * expected.norm());
+
+    const Eigen::Index scalar_fill = factor_nonzeros<CI::Block_amd_ordering<int>>(s.lower);
+    EXPECT_LE(static_cast<Eigen::Index>(factor.nonzeros()), 1.02 * scalar_fill);
+    EXPECT_GE(static_cast<Eigen::Index>(factor.nonzeros()), 0.9 * scalar_fill);
+  }
+}
+
+// Through Sparse_cholesky: refactorizations of one pattern, and the refusals of the scalar
+// path, one of them a 2x2 pivot block with positive diagonal and a negative determinant.
+TEST(BlockLdlt, RefactorizesAndRefusesIndefiniteMatrices)
+{
+  const Block_system s = newton_like_system(SMP::Tube_shape::Spring, 2000, 13);
+  const Eigen::Index n = s.lower.rows();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 1);
+  CI::Sparse_cholesky factor(CI::Sparse_cholesky::method_for_vertex_pairs(n));
+  factor.analyze(s.lower);
+  for(double shift : {0.0, 2.0, 1e-6})
+  {
+    Matrix shifted = s.lower; // the same pattern, another matrix
+    for(Eigen::Index i = 0; i < n; ++i)
+      shifted.coeffRef(i, i) += shift;
+    ASSERT_TRUE(factor.refactorize(shifted)) << shift;
+    Eigen::VectorXd x;
+    ASSERT_TRUE(factor.solve(b, x));
+    const Matrix full = shifted.selfadjointView<Eigen::Lower>();
+    EXPECT_LT((full * x - b).norm(), 1e-9 * b.norm()) << shift;
+  }
+
+  Matrix indefinite = s.lower;
+  indefinite.coeffRef(n / 2, n / 2) = -1.0;
+  EXPECT_FALSE(factor.refactorize(indefinite));
+  Eigen::VectorXd x;
+  EXPECT_FALSE(factor.solve(b, x)); // no factor to solve with
+  Matrix not_finite = s.lower;
+  not_finite.coeffRef(n - 1, n - 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(factor.refactorize(not_finite));
+  EXPECT_TRUE(factor.refactorize(s.lower)); // and the object works again after a refusal
+  ASSERT_TRUE(factor.solve(b, x));
+
+  CI::Block_ldlt block;
+  Matrix two_by_two(2, 2); // [[1, 2], [2, 1]]: one block, its determinant -3
+  two_by_two.insert(0, 0) = 1;
+  two_by_two.insert(1, 0) = 2;
+  two_by_two.insert(1, 1) = 1;
+  block.analyze(two_by_two);
+  EXPECT_EQ(block.blocks(), 1);
+  EXPECT_FALSE(block.factorize(two_by_two));
+  two_by_two.coeffRef(1, 0) = 0.5; // determinant 0.75
+  ASSERT_TRUE(block.factorize(two_by_two));
+  ASSERT_TRUE(block.solve(Eigen::Vector2d(1.5, 1.5), x));
+  EXPECT_NEAR(x[0], 1.0, 1e-15);
+  EXPECT_NEAR(x[1], 1.0, 1e-15);
+}
+
+// A matrix without pairs (a Laplacian) is all padded blocks, and still solved exactly;
+// an uncompressed matrix is read as its compressed copy.
+TEST(BlockLdlt, SolvesAMatrixWithoutPairs)
+{
+  Matrix lower = graph_laplacian(SMP::Tube_shape::Bent, 600);
+  const Eigen::Index n = lower.rows();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 0, 1);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(lower).selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd expected = dense.llt().solve(b);
+  lower.uncompress();
+  CI::Block_ldlt factor;
+  factor.analyze(lower);
+  EXPECT_EQ(factor.blocks(), n);
+  ASSERT_TRUE(factor.factorize(lower));
+  Eigen::VectorXd x;
+  ASSERT_TRUE(factor.solve(b, x));
+  EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm());
 }

@@ -402,8 +402,8 @@ private:
     if(m_options.max_iterations <= 0)
       return result;
     t0 = Clock::now();
-    // Simplicial below 10^5 unknowns: see Sparse_cholesky::Method.
-    m_solver.reset(new Sparse_cholesky(Sparse_cholesky::method_for(m_unknowns)));
+    // Simplicial in 2x2 blocks (a vertex's u and v) below 10^5 unknowns: see Sparse_cholesky::Method.
+    m_solver.reset(new Sparse_cholesky(Sparse_cholesky::method_for_vertex_pairs(m_unknowns)));
     m_solver->analyze(m_matrix);
     result.seconds_analyze = seconds_since(t0);
 

@@ -1,13 +1,15 @@
 // Sparse Cholesky for the symmetric positive definite matrices of the package (the
 // Laplacians of the linear map, the Newton systems of the global optimizer): CHOLMOD's
 // supernodal factorization when the build found SuiteSparse (several times faster on
-// large meshes), Eigen's SimplicialLDLT otherwise and on small systems. A sequence of
+// large meshes), Eigen's SimplicialLDLT otherwise and on small systems, and on the
+// global optimizer's small Newton systems an LDL^T in 2x2 blocks (Block_ldlt.h). A sequence of
 // matrices of one pattern is analyzed once (the fill-reducing ordering is the costly
 // part) and refactorized.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_SPARSE_CHOLESKY_H
 
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_ldlt.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -34,7 +36,10 @@ public:
   /// supernodal LLT, whose supernodes are too small there to pay for their dense kernels;
   /// at 50k, 1.4 times. It is the LDLT form, with the pivots checked positive: the same
   /// test of definiteness as LLT's, without a square root per column (12 % faster).
-  enum Method { Default, Simplicial };
+  /// `Vertex_blocks` is simplicial too, on 2x2 blocks of consecutive columns with the same
+  /// pattern (a vertex's two unknowns): 2.6 times faster than `Simplicial` on such a
+  /// matrix, but a matrix without such pairs is padded to twice its size.
+  enum Method { Default, Simplicial, Vertex_blocks };
 
   explicit Sparse_cholesky(Method method = Default) : m_method(method) {}
 
@@ -42,9 +47,20 @@ public:
   /// 10^5 (the harmonic map of a 50k-face tube factorizes 4 times faster so), else Default.
   static Method method_for(Eigen::Index unknowns) { return unknowns <= 100000 ? Simplicial : Default; }
 
+  /// The same for a matrix whose unknowns come in pairs of the same pattern.
+  static Method method_for_vertex_pairs(Eigen::Index unknowns)
+  {
+    return method_for(unknowns) == Simplicial ? Vertex_blocks : Default;
+  }
+
   /// Factorizes the symmetric matrix `a` (only its lower triangle is read).
   bool factorize(const Matrix& a)
   {
+    if(m_method == Vertex_blocks)
+    {
+      m_blocks.analyze(a);
+      return m_blocks.factorize(a);
+    }
     if(m_method == Simplicial)
     {
       m_simplicial.compute(a);
@@ -58,6 +74,11 @@ public:
   /// lower triangle), for `refactorize` with matrices of that pattern.
   void analyze(const Matrix& a)
   {
+    if(m_method == Vertex_blocks)
+    {
+      m_blocks.analyze(a);
+      return;
+    }
     if(m_method == Simplicial)
     {
       m_simplicial.analyzePattern(a);
@@ -72,6 +93,8 @@ public:
   /// Factorizes `a` numerically. \pre `analyze` was called with a matrix of the same pattern.
   bool refactorize(const Matrix& a)
   {
+    if(m_method == Vertex_blocks)
+      return m_blocks.factorize(a);
     if(m_method == Simplicial)
     {
       m_simplicial.factorize(a);
@@ -83,6 +106,8 @@ public:
 
   bool solve(const Vector& b, Vector& x) const
   {
+    if(m_method == Vertex_blocks)
+      return m_blocks.solve(b, x);
     if(m_method == Simplicial)
     {
       x = m_simplicial.solve(b);
@@ -97,6 +122,8 @@ public:
   /// run, unlike a ratio of measured times.
   double factorization_per_solve() const
   {
+    if(m_method == Vertex_blocks)
+      return m_blocks.factorization_per_solve();
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
     if(m_method != Simplicial)
     {
@@ -112,9 +139,9 @@ public:
   static const char* name()
   {
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
-    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLDLT below";
+    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLDLT below (in 2x2 blocks for the Newton systems)";
 #else
-    return "Eigen SimplicialLDLT";
+    return "Eigen SimplicialLDLT (in 2x2 blocks for the Newton systems)";
 #endif
   }
 
@@ -155,6 +182,7 @@ private:
   Simplicial_factor m_solver;
 #endif
   Simplicial_factor m_simplicial;
+  Block_ldlt m_blocks;
 };
 
 } // namespace Cylindrical
