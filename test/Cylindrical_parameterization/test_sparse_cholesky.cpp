@@ -263,7 +263,7 @@ TEST(BlockLdlt, RefactorizesAndRefusesIndefiniteMatrices)
 }
 
 // A matrix without pairs (a Laplacian) is all padded blocks, and still solved exactly;
-// an uncompressed matrix is read as its compressed copy.
+// an uncompressed matrix is read as its compressed copy; so are the smallest systems.
 TEST(BlockLdlt, SolvesAMatrixWithoutPairs)
 {
   Matrix lower = graph_laplacian(SMP::Tube_shape::Bent, 600);
@@ -279,4 +279,19 @@ TEST(BlockLdlt, SolvesAMatrixWithoutPairs)
   Eigen::VectorXd x;
   ASSERT_TRUE(factor.solve(b, x));
   EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm());
+
+  for(int n_tiny : {0, 1})
+  {
+    Matrix tiny(n_tiny, n_tiny);
+    if(n_tiny == 1)
+      tiny.insert(0, 0) = 4.0;
+    tiny.makeCompressed();
+    CI::Block_ldlt tiny_factor;
+    tiny_factor.analyze(tiny);
+    ASSERT_TRUE(tiny_factor.factorize(tiny)) << n_tiny;
+    ASSERT_TRUE(tiny_factor.solve(Eigen::VectorXd::Constant(n_tiny, 2.0), x)) << n_tiny;
+    ASSERT_EQ(x.size(), n_tiny);
+    if(n_tiny == 1)
+      EXPECT_EQ(x[0], 0.5);
+  }
 }

@@ -364,13 +364,13 @@ private:
 
   void scatter(const double* values)
   {
-    double* upper = m_upper_value.front().data();
-    std::fill(upper, upper + 4 * m_upper_value.size(), 0.0);
+    std::fill(m_upper_value.begin(), m_upper_value.end(), Block{});
+    // a target is 4 * block + entry in it
     for(std::size_t p = 0; p < m_target.size(); ++p)
     {
-      upper[m_target[p]] += values[p];
+      m_upper_value[m_target[p] >> 2][m_target[p] & 3] += values[p];
       if(m_mirror[p] >= 0)
-        upper[m_mirror[p]] += values[p];
+        m_upper_value[m_mirror[p] >> 2][m_mirror[p] & 3] += values[p];
     }
     for(int k = 0; k < m_blocks; ++k)
       if(m_padded[k])

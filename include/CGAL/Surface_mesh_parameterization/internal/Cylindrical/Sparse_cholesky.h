@@ -139,9 +139,9 @@ public:
   static const char* name()
   {
 #ifdef CGAL_CYLINDRICAL_USE_CHOLMOD
-    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLDLT below (in 2x2 blocks for the Newton systems)";
+    return "CHOLMOD supernodal LLT above 100000 unknowns, Eigen SimplicialLDLT below, the Newton systems' LDLT in 2x2 blocks";
 #else
-    return "Eigen SimplicialLDLT (in 2x2 blocks for the Newton systems)";
+    return "Eigen SimplicialLDLT, the Newton systems' LDLT in 2x2 blocks";
 #endif
   }
 
