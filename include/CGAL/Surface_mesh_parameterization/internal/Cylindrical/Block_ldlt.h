@@ -29,7 +29,8 @@ namespace Cylindrical {
 /// Any pairing of columns factorizes the same matrix; pairs of equal patterns only avoid
 /// storing zeros. A factorization succeeds when every pivot block is positive definite
 /// (in floating point), which is the test of Cholesky's factorization: so a matrix that
-/// is not positive definite is refused. Scratch space is kept between factorizations.
+/// is not positive definite is refused. Scratch space is kept between factorizations and
+/// solves, so one object must not solve on two threads at once.
 class Block_ldlt
 {
 public:
