@@ -176,10 +176,9 @@ public:
   }
 
   int blocks() const { return m_blocks; }
-  /// The blocks of L below the diagonal.
-  std::size_t block_nonzeros() const { return m_l_row.size(); }
-  /// The entries of those blocks that are not padding: what a scalar factor of the same
-  /// order stores, but for the one entry below the diagonal of each pair.
+  /// The entries of the blocks of L below the diagonal that are not padding: what a
+  /// scalar factor of the same order stores, but for the one entry below the diagonal of
+  /// each pair.
   std::size_t nonzeros() const
   {
     std::size_t entries = 0;
@@ -263,7 +262,8 @@ private:
   }
 
   // The pattern of the symmetric matrix of lower triangle `lower`, rows sorted; the
-  // values are left unset (only the ordering reads this).
+  // values are left unset (only the ordering reads this). At 16k unknowns the analysis
+  // takes 10.5 ms so, 11.5 ms with Eigen's selfadjointView, which copies the values too.
   static Matrix symmetric_pattern(const Matrix& lower)
   {
     const int n = static_cast<int>(lower.cols());
