@@ -44,6 +44,9 @@ struct Local_optimizer_options
   /// `Local_optimizer`); without it the position converges to the square root of the
   /// precision only, which is enough for a vertex that moves again later
   bool final_newton_step = true;
+  /// verify the final point exactly (`is_strictly_inside_kernel`); off only for a caller
+  /// that verifies the move itself, exactly, before it keeps it
+  bool exact_check = true;
 };
 
 /// How `Local_optimizer::optimize` stopped.
@@ -77,7 +80,7 @@ struct Local_optimization_result
 /// is infinite on it). Trial points must pass a floating-point orientation test with a
 /// safety margin covering its rounding; the final point is then verified exactly
 /// (`is_strictly_inside_kernel`), and if it fails the previous point (verified in turn)
-/// or the start is returned instead. Near the minimum, where the energy no longer
+/// or the start is returned instead (unless `Local_optimizer_options::exact_check` is off). Near the minimum, where the energy no longer
 /// resolves the decrease, one last Newton step is taken on the strength of the gradient,
 /// so that the position converges to the precision of the coordinates rather than to its
 /// square root (`Local_optimizer_options::final_newton_step`). An open fan (boundary
@@ -185,7 +188,7 @@ public:
       }
     }
     // The floating-point margin makes this test all but redundant; it is the guarantee.
-    if(result.iterations > 0 && !is_strictly_inside_kernel(ring, result.point)) {
+    if(m_options.exact_check && result.iterations > 0 && !is_strictly_inside_kernel(ring, result.point)) {
       result.status = LOCAL_OPTIMIZATION_EXACT_CHECK_REFUSED;
       if(result.iterations > 1 && is_strictly_inside_kernel(ring, previous_point)) {
         result.point = previous_point;

@@ -438,9 +438,19 @@ private:
   /// punched scans of CGAL's data set.)
   static Local_optimizer_options settling_optimizer_options()
   {
-    Local_optimizer_options options;
+    Local_optimizer_options options = sweeping_optimizer_options();
     options.relative_tolerance = 1e-4;
     options.final_newton_step = false;
+    return options;
+  }
+
+  /// Every move is verified exactly by `stays_positive`, on the coordinates the user
+  /// reads, before `optimize_vertex_in` keeps it: the optimizer's own exact test of the
+  /// relative ring would only repeat it (1.5 % of a 52k-face run, one core).
+  static Local_optimizer_options sweeping_optimizer_options()
+  {
+    Local_optimizer_options options;
+    options.exact_check = false;
     return options;
   }
 
@@ -448,8 +458,8 @@ private:
   struct Vertex_workspace
   {
     Lifted_ring ring;
-    Local_optimizer optimizer;                            // of the passes and sweeps
-    Local_optimizer settling{settling_optimizer_options()}; // of the splits
+    Local_optimizer optimizer{sweeping_optimizer_options()}; // of the passes and sweeps
+    Local_optimizer settling{settling_optimizer_options()};  // of the splits
     Star_kernel kernel;
     Vertex_star star, new_vertex_star;
     Star_scratch scratch;
