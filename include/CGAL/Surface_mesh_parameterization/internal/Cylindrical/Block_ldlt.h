@@ -17,6 +17,10 @@
 #include <cstddef>
 #include <vector>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace CGAL {
 namespace Surface_mesh_parameterization {
 namespace internal {
@@ -144,12 +148,7 @@ public:
     {
       const std::array<double, 2> zi = z[i];
       for(int p = m_l_outer[i]; p < m_l_outer[i + 1]; ++p)
-      {
-        const Block& l = m_l_value[p];
-        std::array<double, 2>& t = z[m_l_row[p]];
-        t[0] -= l[0] * zi[0] + l[2] * zi[1];
-        t[1] -= l[1] * zi[0] + l[3] * zi[1];
-      }
+        subtract_product(z[m_l_row[p]], m_l_value[p], zi);
     }
     for(int i = 0; i < m_blocks; ++i) // D z = z
     {
@@ -213,13 +212,32 @@ private:
     for(int i = 0; i < 4; ++i)
       a[i] += b[i];
   }
+  // t -= l z, for a vector z of two
+  static void subtract_product(std::array<double, 2>& t, const Block& l, const std::array<double, 2>& z)
+  {
+#ifdef __SSE2__
+    const __m128d product = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&l[0]), _mm_set1_pd(z[0])),
+                                       _mm_mul_pd(_mm_loadu_pd(&l[2]), _mm_set1_pd(z[1])));
+    _mm_storeu_pd(&t[0], _mm_sub_pd(_mm_loadu_pd(&t[0]), product));
+#else
+    t[0] -= l[0] * z[0] + l[2] * z[1];
+    t[1] -= l[1] * z[0] + l[3] * z[1];
+#endif
+  }
   // t -= l y
   static void subtract_product(Block& t, const Block& l, const Block& y)
   {
+#ifdef __SSE2__
+    const __m128d l01 = _mm_loadu_pd(&l[0]), l23 = _mm_loadu_pd(&l[2]);
+    const __m128d t01 = _mm_loadu_pd(&t[0]), t23 = _mm_loadu_pd(&t[2]);
+    _mm_storeu_pd(&t[0], _mm_sub_pd(t01, _mm_add_pd(_mm_mul_pd(l01, _mm_set1_pd(y[0])), _mm_mul_pd(l23, _mm_set1_pd(y[1])))));
+    _mm_storeu_pd(&t[2], _mm_sub_pd(t23, _mm_add_pd(_mm_mul_pd(l01, _mm_set1_pd(y[2])), _mm_mul_pd(l23, _mm_set1_pd(y[3])))));
+#else
     t[0] -= l[0] * y[0] + l[2] * y[1];
     t[1] -= l[1] * y[0] + l[3] * y[1];
     t[2] -= l[0] * y[2] + l[2] * y[3];
     t[3] -= l[1] * y[2] + l[3] * y[3];
+#endif
   }
 
   // The blocks (i, k), i <= k, of the permuted matrix, column by column, rows sorted and
