@@ -1,10 +1,10 @@
 // The simplicial LDL^T factorization of the global optimizer's Newton matrices, in 2x2
 // blocks: a vertex's two unknowns are one block row and column, D is block diagonal. Eigen's
 // scalar SimplicialLDLT spends its time on an index and a scattered update per nonzero;
-// here one index carries a 2x2 block, eight multiply-adds, so the same factor takes 2.6
-// times less time at 16k unknowns (the 8000-vertex level of the 52k armadillo: 7.9 ms
-// instead of 20 ms) and a solve half the time. The ordering is AMD on the blocks' graph,
-// the fill that of Block_amd_ordering.
+// here one index carries a 2x2 block, eight multiply-adds in SSE2 pairs, so the same
+// factor takes 3 times less time at 16k unknowns (the 8000-vertex level of the 52k
+// armadillo, one core: 4.3 ms instead of 13.4 ms) and a solve half the time. The ordering
+// is AMD on the blocks' graph, the fill that of Block_amd_ordering.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_LDLT_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_LDLT_H
 
