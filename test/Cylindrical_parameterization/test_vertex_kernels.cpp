@@ -5,6 +5,7 @@
 //   g++ -std=c++17 -O2 -Iinclude -I/usr/include/eigen3 <this file>
 //       -lgtest -lgtest_main -lgmp -lmpfr -pthread
 #include <CGAL/Surface_mesh_parameterization/Cylinder_domain_traits.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Free_corner_batch.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Local_optimizer.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
@@ -15,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <random>
@@ -627,6 +629,75 @@ TEST(SymmetricStretch, GradientAndHessianMatchFiniteDifferences)
     const double hxx = (f.value(x + d, y) - 2 * e + f.value(x - d, y)) / (d * d);
     EXPECT_NEAR(h[0], hxx, 1e-3 * hscale);
   }
+}
+
+// The batch evaluates two faces at a time; its results must be those of the loop over
+// Free_corner_stretch faces to the bit, for closed rings and open fans of odd and even
+// face counts, at points inside and outside the kernel.
+TEST(FreeCornerBatch, EqualsTheFaceByFaceLoopToTheBit)
+{
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; };
+  CYL::Free_corner_batch batch;
+  int infinite = 0, finite = 0;
+  for(int k = 0; k < 400; ++k) {
+    const int degree = 3 + k % 18;
+    Lifted_ring ring;
+    ring.closed = (k % 3 != 0);
+    ring.scale = std::pow(10.0, U(rng));
+    ring.centre_3 = {{U(rng), U(rng), U(rng)}};
+    for(int i = 0; i < degree; ++i) {
+      const double angle = 2 * M_PI * (i + 0.3 * U(rng)) / degree, radius = 1 + 0.5 * U(rng);
+      ring.points.push_back({{radius * std::cos(angle) + 5, radius * std::sin(angle) - 2}});
+      ring.points_3.push_back({{std::cos(angle) + 0.2 * U(rng), std::sin(angle) + 0.2 * U(rng), 0.3 * U(rng)}});
+    }
+    const Vec2 origin{{5 + 0.1 * U(rng), -2 + 0.1 * U(rng)}};
+    ASSERT_TRUE(batch.assign(ring, origin));
+    std::vector<CYL::Free_corner_stretch> faces;
+    for(std::size_t i = 0; i < ring.number_of_faces(); ++i) {
+      const std::size_t j = ring.next(i);
+      faces.emplace_back(Vec2{{ring.points[i][0] - origin[0], ring.points[i][1] - origin[1]}},
+                         Vec2{{ring.points[j][0] - origin[0], ring.points[j][1] - origin[1]}},
+                         ring.centre_3, ring.points_3[i], ring.points_3[j], ring.scale);
+    }
+    ASSERT_EQ(batch.size(), faces.size());
+    for(int trial = 0; trial < 5; ++trial) {
+      const double x = (trial == 4 ? 3.0 : 0.3) * U(rng), y = (trial == 4 ? 3.0 : 0.3) * U(rng);
+      double g[2] = {0, 0}, h[3] = {0, 0, 0}, bg[2] = {0, 0}, bh[3] = {0, 0, 0};
+      double e = 0;
+      for(const CYL::Free_corner_stretch& f : faces) e += f.add_value_gradient_hessian(x, y, g, h);
+      const double be = batch.value_gradient_hessian(x, y, bg, bh);
+      ASSERT_TRUE(same(e, be)) << e << " " << be;
+      (std::isinf(e) ? infinite : finite) += 1;
+      if(!std::isinf(e))
+        for(int i = 0; i < 3; ++i) ASSERT_TRUE((i < 2 ? same(g[i], bg[i]) : true) && same(h[i], bh[i]));
+      // the trial value with margins, as the optimizer took it face by face
+      const double relative = 16 * std::numeric_limits<double>::epsilon(), absolute = 1e-14 * (1 + trial);
+      double margin_energy = 0;
+      for(const CYL::Free_corner_stretch& f : faces) {
+        const double margin = relative * f.two_area_magnitude(x, y) +
+                              (std::abs(f.two_area_dx()) + std::abs(f.two_area_dy())) * absolute;
+        if(!(f.two_area(x, y) > margin)) { margin_energy = std::numeric_limits<double>::infinity(); break; }
+        margin_energy += f.value(x, y);
+      }
+      ASSERT_TRUE(same(margin_energy, batch.value_with_margin(x, y, relative, absolute)));
+      const double dx = U(rng), dy = U(rng);
+      double t_max = std::numeric_limits<double>::infinity();
+      for(const CYL::Free_corner_stretch& f : faces) {
+        const double dd = f.two_area_dx() * dx + f.two_area_dy() * dy;
+        if(dd < 0) t_max = (std::min)(t_max, f.two_area(x, y) / -dd);
+      }
+      ASSERT_TRUE(same(t_max, batch.max_positive_step(x, y, dx, dy)));
+    }
+  }
+  EXPECT_GT(infinite, 50); // points outside the kernel were tried too
+  EXPECT_GT(finite, 1000);
+  // a degenerate surface triangle is refused
+  Lifted_ring flat;
+  flat.points = {{{1, 0}}, {{0, 1}}, {{-1, -1}}};
+  flat.points_3 = {{{1, 0, 0}}, {{1, 0, 0}}, {{-1, -1, 0}}};
+  EXPECT_FALSE(batch.assign(flat, Vec2{{0, 0}}));
 }
 
 // -------------------------------------------------------------------- Local_optimizer

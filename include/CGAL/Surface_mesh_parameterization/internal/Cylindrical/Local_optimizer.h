@@ -6,6 +6,7 @@
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_LOCAL_OPTIMIZER_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_LOCAL_OPTIMIZER_H
 
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Free_corner_batch.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
 
@@ -143,11 +144,7 @@ public:
       }
 
       // The largest step keeping every face positive (D is affine along the line).
-      double t_max = std::numeric_limits<double>::infinity();
-      for(const Free_corner_stretch& f : m_faces) {
-        const double dd = f.two_area_dx() * dx + f.two_area_dy() * dy;
-        if(dd < 0) t_max = (std::min)(t_max, f.two_area(x, y) / -dd);
-      }
+      const double t_max = m_faces.max_positive_step(x, y, dx, dy);
       double xt = x + dx, yt = y + dy;
       if(at_noise_level) {
         // Take the full Newton step once, guided by the gradient, which is still
@@ -206,21 +203,12 @@ private:
   // degenerate or a coordinate is not finite.
   bool setup(const Lifted_ring& ring, const Vec2& origin)
   {
-    m_faces.clear();
     m_origin = origin;
     const std::size_t faces = ring.number_of_faces();
-    if(faces == 0 || ring.points_3.size() != ring.points.size()) return false;
-    double extent = 0;
-    for(std::size_t i = 0; i < faces; ++i) {
-      const std::size_t j = ring.next(i);
-      const Vec2 a{{ring.points[i][0] - origin[0], ring.points[i][1] - origin[1]}};
-      const Vec2 b{{ring.points[j][0] - origin[0], ring.points[j][1] - origin[1]}};
-      m_faces.emplace_back(a, b, ring.centre_3, ring.points_3[i], ring.points_3[j], ring.scale);
-      const double area = m_faces.back().surface_area();
-      if(!(area > 0) || !std::isfinite(area)) return false;
-      extent = (std::max)(extent, (std::max)(std::abs(a[0]), std::abs(a[1])));
-      extent = (std::max)(extent, (std::max)(std::abs(b[0]), std::abs(b[1])));
-    }
+    if(faces == 0 || ring.points_3.size() != ring.points.size() || !m_faces.assign(ring, origin)) return false;
+    double extent = 0; // of the faces' corners, which are all the ring's points
+    for(const Vec2& p : ring.points)
+      extent = (std::max)(extent, (std::max)(std::abs(p[0] - origin[0]), std::abs(p[1] - origin[1])));
     if(!std::isfinite(extent) || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) return false;
     // Rounding of origin + offset when a trial point becomes absolute.
     m_margin_abs = 2 * std::numeric_limits<double>::epsilon() *
@@ -247,22 +235,12 @@ private:
   // absolute coordinates.
   double trial_value(double x, double y) const
   {
-    const double rel = 16 * std::numeric_limits<double>::epsilon();
-    double e = 0;
-    for(const Free_corner_stretch& f : m_faces) {
-      const double margin = rel * f.two_area_magnitude(x, y) +
-                            (std::abs(f.two_area_dx()) + std::abs(f.two_area_dy())) * m_margin_abs;
-      if(!(f.two_area(x, y) > margin)) return std::numeric_limits<double>::infinity();
-      e += f.value(x, y);
-    }
-    return e;
+    return m_faces.value_with_margin(x, y, 16 * std::numeric_limits<double>::epsilon(), m_margin_abs);
   }
 
   double value_gradient_hessian(double x, double y, double g[2], double h[3]) const
   {
-    double e = 0;
-    for(const Free_corner_stretch& f : m_faces) e += f.add_value_gradient_hessian(x, y, g, h);
-    return e;
+    return m_faces.value_gradient_hessian(x, y, g, h);
   }
 
   // Newton direction of the 2x2 system, the Hessian shifted to positive definite if its
@@ -284,7 +262,7 @@ private:
   }
 
   Local_optimizer_options m_options;
-  std::vector<Free_corner_stretch> m_faces;
+  Free_corner_batch m_faces;
   Vec2 m_origin{{0, 0}};
   double m_margin_abs = 0;
 };
