@@ -97,6 +97,15 @@ struct Cylinder_domain_traits
                          (std::numeric_limits<double>::min)();
     if(det > bound) return CGAL::POSITIVE;
     if(det < -bound) return CGAL::NEGATIVE;
+    return exact_lifted_orientation(u, lift, v);
+  }
+
+private:
+  // The rare case the filter cannot decide, apart so that the filter stays small enough to
+  // be inlined where it is called (every move of the progressive method tests its faces).
+  static CGAL::Orientation exact_lifted_orientation(const std::array<double, 3>& u, const std::array<int, 3>& lift,
+                                                    const std::array<double, 3>& v)
+  {
     typedef CGAL::Exact_rational FT;
     const FT ex1 = FT(u[1]) - FT(u[0]) + (lift[1] - lift[0]);
     const FT ex2 = FT(u[2]) - FT(u[0]) + (lift[2] - lift[0]);
