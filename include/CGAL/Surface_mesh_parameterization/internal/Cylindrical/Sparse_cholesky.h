@@ -37,7 +37,7 @@ public:
   /// at 50k, 1.4 times. It is the LDLT form, with the pivots checked positive: the same
   /// test of definiteness as LLT's, without a square root per column (12 % faster).
   /// `Vertex_blocks` is simplicial too, on 2x2 blocks of consecutive columns with the same
-  /// pattern (a vertex's two unknowns): 2.6 times faster than `Simplicial` on such a
+  /// pattern (a vertex's two unknowns): 3 times faster than `Simplicial` on such a
   /// matrix, but a matrix without such pairs is padded to twice its size.
   enum Method { Default, Simplicial, Vertex_blocks };
 
