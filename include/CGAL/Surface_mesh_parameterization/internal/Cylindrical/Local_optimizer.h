@@ -80,12 +80,13 @@ struct Local_optimization_result
 /// first trial stays short of the nearest kernel edge along the direction (the energy
 /// is infinite on it). Trial points must pass a floating-point orientation test with a
 /// safety margin covering its rounding; the final point is then verified exactly
-/// (`is_strictly_inside_kernel`), and if it fails the previous point (verified in turn)
-/// or the start is returned instead (unless `Local_optimizer_options::exact_check` is off). Near the minimum, where the energy no longer
-/// resolves the decrease, one last Newton step is taken on the strength of the gradient,
-/// so that the position converges to the precision of the coordinates rather than to its
-/// square root (`Local_optimizer_options::final_newton_step`). An open fan (boundary
-/// vertex) keeps the `y` of its start: only `x` moves.
+/// (`is_strictly_inside_kernel`, unless `Local_optimizer_options::exact_check` is off),
+/// and if it fails the previous point (verified in turn) or the start is returned
+/// instead. Near the minimum, where the energy no longer resolves the decrease, one last
+/// Newton step is taken on the strength of the gradient, so that the position converges
+/// to the precision of the coordinates rather than to its square root
+/// (`Local_optimizer_options::final_newton_step`). An open fan (boundary vertex) keeps
+/// the `y` of its start: only `x` moves.
 ///
 /// Coordinates are taken relative to the start point, so the accuracy depends on the
 /// size of the ring, not on its position on the unrolled cylinder.
