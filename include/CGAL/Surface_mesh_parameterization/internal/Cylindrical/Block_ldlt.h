@@ -1,14 +1,15 @@
 // The simplicial LDL^T factorization of the global optimizer's Newton matrices, in 2x2
 // blocks: a vertex's two unknowns are one block row and column, D is block diagonal. Eigen's
 // scalar SimplicialLDLT spends its time on an index and a scattered update per nonzero;
-// here one index carries a 2x2 block, eight multiply-adds in SSE2 pairs, so the same
-// factor takes 3 times less time at 16k unknowns (the 8000-vertex level of the 52k
-// armadillo, one core: 4.3 ms instead of 13.4 ms) and a solve half the time. The ordering
-// is AMD on the blocks' graph, the fill that of Block_amd_ordering.
+// here one index carries a 2x2 block, eight multiply-adds two at a time (Double_pair.h),
+// so the same factor takes 3 times less time at 16k unknowns (the 8000-vertex level of
+// the 52k armadillo, one core: 4.3 ms instead of 13.4 ms) and a solve half the time. The
+// ordering is AMD on the blocks' graph, the fill that of Block_amd_ordering.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_LDLT_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_BLOCK_LDLT_H
 
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Double_pair.h>
 
 #include <Eigen/Sparse>
 
@@ -16,10 +17,6 @@
 #include <array>
 #include <cstddef>
 #include <vector>
-
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 namespace CGAL {
 namespace Surface_mesh_parameterization {
@@ -215,29 +212,16 @@ private:
   // t -= l z, for a vector z of two
   static void subtract_product(std::array<double, 2>& t, const Block& l, const std::array<double, 2>& z)
   {
-#ifdef __SSE2__
-    const __m128d product = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&l[0]), _mm_set1_pd(z[0])),
-                                       _mm_mul_pd(_mm_loadu_pd(&l[2]), _mm_set1_pd(z[1])));
-    _mm_storeu_pd(&t[0], _mm_sub_pd(_mm_loadu_pd(&t[0]), product));
-#else
-    t[0] -= l[0] * z[0] + l[2] * z[1];
-    t[1] -= l[1] * z[0] + l[3] * z[1];
-#endif
+    using namespace double_pair;
+    store(&t[0], load(&t[0]) - (load(&l[0]) * broadcast(z[0]) + load(&l[2]) * broadcast(z[1])));
   }
   // t -= l y
   static void subtract_product(Block& t, const Block& l, const Block& y)
   {
-#ifdef __SSE2__
-    const __m128d l01 = _mm_loadu_pd(&l[0]), l23 = _mm_loadu_pd(&l[2]);
-    const __m128d t01 = _mm_loadu_pd(&t[0]), t23 = _mm_loadu_pd(&t[2]);
-    _mm_storeu_pd(&t[0], _mm_sub_pd(t01, _mm_add_pd(_mm_mul_pd(l01, _mm_set1_pd(y[0])), _mm_mul_pd(l23, _mm_set1_pd(y[1])))));
-    _mm_storeu_pd(&t[2], _mm_sub_pd(t23, _mm_add_pd(_mm_mul_pd(l01, _mm_set1_pd(y[2])), _mm_mul_pd(l23, _mm_set1_pd(y[3])))));
-#else
-    t[0] -= l[0] * y[0] + l[2] * y[1];
-    t[1] -= l[1] * y[0] + l[3] * y[1];
-    t[2] -= l[0] * y[2] + l[2] * y[3];
-    t[3] -= l[1] * y[2] + l[3] * y[3];
-#endif
+    using namespace double_pair;
+    const Pair l01 = load(&l[0]), l23 = load(&l[2]);
+    store(&t[0], load(&t[0]) - (l01 * broadcast(y[0]) + l23 * broadcast(y[1])));
+    store(&t[2], load(&t[2]) - (l01 * broadcast(y[2]) + l23 * broadcast(y[3])));
   }
 
   // The blocks (i, k), i <= k, of the permuted matrix, column by column, rows sorted and

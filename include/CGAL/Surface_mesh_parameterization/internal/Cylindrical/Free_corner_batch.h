@@ -1,12 +1,13 @@
 // The faces of one lifted ring as `Free_corner_stretch` terms, stored field by field so
-// that two faces are evaluated at once (SSE2 pairs, or a plain loop over the pair without
-// SSE2): the hot loops of the local optimizer. Each face's terms are computed with the
+// that two faces are evaluated at once (Double_pair.h: SSE2, or a plain pair without
+// it): the hot loops of the local optimizer. Each face's terms are computed with the
 // operations of `Free_corner_stretch`, in its order, and summed in face order, so every
 // result is that of the face-by-face loop to the bit. The energy with its gradient and
 // Hessian at a degree-6 ring: 40 to 50 ns instead of 70 to 90 ns.
 #ifndef CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_FREE_CORNER_BATCH_H
 #define CGAL_SURFACE_MESH_PARAMETERIZATION_INTERNAL_CYLINDRICAL_FREE_CORNER_BATCH_H
 
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Double_pair.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Star_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Symmetric_stretch.h>
 
@@ -16,51 +17,11 @@
 #include <limits>
 #include <vector>
 
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-
 namespace CGAL {
 namespace Surface_mesh_parameterization {
 namespace internal {
 namespace Cylindrical {
 
-namespace free_corner_batch_impl {
-
-// Two doubles with the IEEE operations lane by lane: the same numbers either way.
-#ifdef __SSE2__
-struct Pair
-{
-  __m128d v;
-};
-inline Pair load(const double* p) { return {_mm_loadu_pd(p)}; }
-inline Pair make(double first, double second) { return {_mm_set_pd(second, first)}; }
-inline Pair broadcast(double x) { return {_mm_set1_pd(x)}; }
-inline void store(double* p, Pair a) { _mm_storeu_pd(p, a.v); }
-inline Pair operator+(Pair a, Pair b) { return {_mm_add_pd(a.v, b.v)}; }
-inline Pair operator-(Pair a, Pair b) { return {_mm_sub_pd(a.v, b.v)}; }
-inline Pair operator*(Pair a, Pair b) { return {_mm_mul_pd(a.v, b.v)}; }
-inline Pair operator/(Pair a, Pair b) { return {_mm_div_pd(a.v, b.v)}; }
-inline Pair abs(Pair a) { return {_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)}; }
-inline Pair sqrt(Pair a) { return {_mm_sqrt_pd(a.v)}; }
-#else
-struct Pair
-{
-  double v[2];
-};
-inline Pair load(const double* p) { return {{p[0], p[1]}}; }
-inline Pair make(double first, double second) { return {{first, second}}; }
-inline Pair broadcast(double x) { return {{x, x}}; }
-inline void store(double* p, Pair a) { p[0] = a.v[0]; p[1] = a.v[1]; }
-inline Pair operator+(Pair a, Pair b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1]}}; }
-inline Pair operator-(Pair a, Pair b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1]}}; }
-inline Pair operator*(Pair a, Pair b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1]}}; }
-inline Pair operator/(Pair a, Pair b) { return {{a.v[0] / b.v[0], a.v[1] / b.v[1]}}; }
-inline Pair abs(Pair a) { return {{std::abs(a.v[0]), std::abs(a.v[1])}}; }
-inline Pair sqrt(Pair a) { return {{std::sqrt(a.v[0]), std::sqrt(a.v[1])}}; }
-#endif
-
-} // namespace free_corner_batch_impl
 
 /// \brief the `Free_corner_stretch` terms of the faces of one ring, evaluated two at a
 /// time; every result equals that of the loop over the faces, in the ring's order.
@@ -77,7 +38,7 @@ public:
   /// triangle's area is not positive and finite (the faces are then unspecified).
   bool assign(const Lifted_ring& ring, const Vec2& origin)
   {
-    using namespace free_corner_batch_impl;
+    using namespace double_pair;
     m_size = 0;
     const std::size_t faces = ring.number_of_faces();
     reserve(faces);
@@ -129,7 +90,7 @@ public:
   /// face has `D(x, y) <= 0`, and then `grad` and `hess` are unspecified.
   double value_gradient_hessian(double x, double y, double grad[2], double hess[3]) const
   {
-    using namespace free_corner_batch_impl;
+    using namespace double_pair;
     const Pair px = broadcast(x), py = broadcast(y), r2 = broadcast(x * x + y * y);
     const Pair one = broadcast(1.0), two = broadcast(2.0), minus_two = broadcast(-2.0), six = broadcast(6.0);
     double energy = 0;
@@ -177,7 +138,7 @@ public:
   /// `relative · (|(x1 - x)(y2 - y)| + |(x2 - x)(y1 - y)|) + (|dD/dx| + |dD/dy|) · absolute`.
   double value_with_margin(double x, double y, double relative, double absolute) const
   {
-    using namespace free_corner_batch_impl;
+    using namespace double_pair;
     const Pair px = broadcast(x), py = broadcast(y), r2 = broadcast(x * x + y * y);
     const Pair rel = broadcast(relative), abs_margin = broadcast(absolute);
     double energy = 0;
@@ -206,7 +167,7 @@ public:
   /// `(dx, dy)` (`+infinity` if none does): the step at which the first face degenerates.
   double max_positive_step(double x, double y, double dx, double dy) const
   {
-    using namespace free_corner_batch_impl;
+    using namespace double_pair;
     const Pair px = broadcast(x), py = broadcast(y), pdx = broadcast(dx), pdy = broadcast(dy);
     double t_max = std::numeric_limits<double>::infinity();
     for(std::size_t i = 0; i < m_size; i += 2)
@@ -228,9 +189,9 @@ private:
   enum Field { X1, Y1, X2, Y2, N0, NX, NY, N2, K1, K2, FIELDS };
   enum Term { D, E, GX, GY, HXX, HXY, HYY, TERMS };
 
-  free_corner_batch_impl::Pair field(Field k, std::size_t i) const
+  double_pair::Pair field(Field k, std::size_t i) const
   {
-    return free_corner_batch_impl::load(m_data.data() + k * m_capacity + i);
+    return double_pair::load(m_data.data() + k * m_capacity + i);
   }
 
   // room for `faces` and the copy that pairs a last, unpaired one
