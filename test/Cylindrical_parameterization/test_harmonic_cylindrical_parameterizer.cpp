@@ -215,8 +215,9 @@ TEST(CylindricalDistortion, IsometryScoresOneAndScalingDoesNotMatter)
 
 // The automatic height of the linear map comes from conjugate gradients preconditioned
 // with the map's own factorization (mean value weights), within an iteration budget,
-// else from a factorization of the cotangent system: every path must give the conformal
-// modulus of a direct solve.
+// else from a factorization of the cotangent system; a large tube's without that factor
+// from the two-level conjugate gradients: every path must give the conformal modulus of a
+// direct solve.
 TEST(HarmonicCylindricalParameterizer, AutomaticHeightMatchesADirectSolve)
 {
   namespace CI = SMP::internal::Cylindrical;
@@ -229,8 +230,11 @@ TEST(HarmonicCylindricalParameterizer, AutomaticHeightMatchesADirectSolve)
     CI::Tube_mesh_view<Mesh> view(t.mesh, get(CGAL::vertex_point, t.mesh));
     view.label_boundaries(bhd);
     const CI::Tube_mesh& tube = view.mesh();
-    const double direct = CI::conformal_height(tube);
+    const double direct = CI::conformal_height(tube, nullptr, 0, CI::Modulus_solver::Factorization);
     ASSERT_GT(direct, 0) << SMP::tube_shape_name(shape);
+    EXPECT_EQ(CI::conformal_height(tube), direct) << "a small tube factorizes";
+    EXPECT_NEAR(CI::conformal_height(tube, nullptr, 0, CI::Modulus_solver::Two_level_cg), direct, 1e-12 * direct)
+      << SMP::tube_shape_name(shape);
 
     std::vector<double> w = CI::edge_weights(tube, SMP::Cylindrical_weights::Mean_value);
     CI::clamp_positive_weights(w);

@@ -3,13 +3,17 @@
 // matrices shaped like the global optimizer's Newton systems: two unknowns per interior
 // vertex and one per boundary vertex, each face a dense positive semidefinite block over
 // its unknowns, the vertices in a random order. The oracles are Eigen's dense Cholesky and
-// the residual of the matrix itself.
+// the residual of the matrix itself. And of the two-level conjugate gradients
+// (Two_level_cg.h) on the cotangent Laplacians of the conformal modulus.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Tubular_surface_generators.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_amd_ordering.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Block_ldlt.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Harmonic_cylindrical_solver.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh_conversion.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Two_level_cg.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -104,6 +108,18 @@ Matrix graph_laplacian(SMP::Tube_shape shape, int faces)
   Matrix lower(num_vertices(mesh), num_vertices(mesh));
   lower.setFromTriplets(triplets.begin(), triplets.end());
   return lower;
+}
+
+// The cotangent Laplacian on the interior vertices of a generated tube: the matrix of the
+// conformal modulus, with the negative weights of obtuse triangles.
+Matrix cotangent_laplacian(SMP::Tube_shape shape, int faces)
+{
+  Mesh mesh;
+  SMP::make_tube(shape, faces, mesh);
+  CI::Tube_mesh_view<Mesh> view(mesh, get(CGAL::vertex_point, mesh));
+  view.label_boundaries(SMP::first_boundary_halfedge(mesh));
+  const std::vector<double> w = CI::edge_weights(view.mesh(), SMP::Cylindrical_weights::Cotangent);
+  return CI::assemble_laplacian(view.mesh(), w, CI::interior_vertices(view.mesh())).matrix;
 }
 
 } // namespace
@@ -294,4 +310,63 @@ TEST(BlockLdlt, SolvesAMatrixWithoutPairs)
     if(n_tiny == 1)
       EXPECT_EQ(x[0], 0.5);
   }
+}
+
+// Conjugate gradients with the two-level preconditioner solve to the tolerance they are
+// given, checked on the residual of the matrix itself, and a mesh 16 times finer takes
+// about as many iterations: the coarse level removes the smooth error that a smoother
+// alone (the iterations then growing with the mesh's size) would leave.
+TEST(TwoLevelCg, SolvesLaplaciansInIterationsThatDoNotGrowWithTheMesh)
+{
+  for(SMP::Tube_shape shape : SMP::all_tube_shapes)
+  {
+    int iterations[2] = {0, 0};
+    for(int k : {0, 1})
+    {
+      const Matrix lower = cotangent_laplacian(shape, k == 0 ? 4000 : 64000);
+      const Eigen::Index n = lower.rows();
+      const Matrix full = lower.selfadjointView<Eigen::Lower>();
+      std::mt19937 random(5);
+      std::uniform_real_distribution<double> entry(-1, 1);
+      Eigen::VectorXd b(n);
+      for(Eigen::Index i = 0; i < n; ++i)
+        b[i] = entry(random);
+      CI::Two_level_cg cg;
+      ASSERT_TRUE(cg.compute(lower)) << SMP::tube_shape_name(shape);
+      EXPECT_GT(cg.coarse_unknowns(), n / 40) << SMP::tube_shape_name(shape);
+      EXPECT_LT(cg.coarse_unknowns(), n / 4) << SMP::tube_shape_name(shape);
+      Eigen::VectorXd x;
+      ASSERT_TRUE(cg.solve(b, x, 1e-10, 500)) << SMP::tube_shape_name(shape);
+      EXPECT_LT((full * x - b).norm(), 1.01e-10 * b.norm()) << SMP::tube_shape_name(shape);
+      iterations[k] = cg.iterations();
+    }
+    EXPECT_LE(iterations[1], 1.5 * iterations[0] + 3)
+      << SMP::tube_shape_name(shape) << ": " << iterations[0] << " then " << iterations[1];
+  }
+}
+
+// A matrix whose diagonal is not positive is refused before any iteration; a solve that
+// needs more iterations than allowed reports it (the conformal modulus then factorizes);
+// a zero right-hand side is solved by zero.
+TEST(TwoLevelCg, RefusesWhatItCannotSolve)
+{
+  Matrix lower = cotangent_laplacian(SMP::Tube_shape::Knot, 4000);
+  const Eigen::Index n = lower.rows();
+  CI::Two_level_cg cg;
+  ASSERT_TRUE(cg.compute(lower));
+  Eigen::VectorXd x;
+  EXPECT_FALSE(cg.solve(Eigen::VectorXd::Ones(n), x, 1e-10, 2));
+  ASSERT_TRUE(cg.solve(Eigen::VectorXd::Zero(n), x, 1e-10, 2));
+  EXPECT_EQ(cg.iterations(), 0);
+  EXPECT_EQ(x, Eigen::VectorXd::Zero(n));
+
+  for(double diagonal : {0.0, -1.0})
+  {
+    Matrix broken = lower;
+    broken.coeffRef(n / 2, n / 2) = diagonal;
+    EXPECT_FALSE(cg.compute(broken)) << diagonal;
+  }
+  Matrix missing = lower; // no diagonal entry at all in one row
+  missing.prune([n](Eigen::Index row, Eigen::Index column, double) { return !(row == column && row == n / 3); });
+  EXPECT_FALSE(cg.compute(missing));
 }

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_parameterization/Cylindrical_error_code.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Sparse_cholesky.h>
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Tube_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Two_level_cg.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
@@ -313,28 +314,61 @@ inline bool solve_free_preconditioned(const Tube_mesh& mesh, const Laplacian_sys
   return true;
 }
 
+/// Solves the system `s` by conjugate gradients preconditioned on two levels
+/// (Two_level_cg.h) to a relative residual of 1e-9: the energy's error is quadratic in
+/// the solution's, and the conformal height then agrees with a direct solve's to 1e-13.
+/// False when that takes more than `max_iterations`.
+inline bool solve_free_two_level(const Tube_mesh& mesh, const Laplacian_system& s, const std::vector<double>& w,
+                                 std::vector<double>& x, int max_iterations)
+{
+  Two_level_cg cg;
+  Eigen::VectorXd sol;
+  if(!cg.compute(s.matrix) || !cg.solve(laplacian_rhs(mesh, s, w, x, nullptr), sol, 1e-9, max_iterations))
+    return false;
+  put_free_values(s, sol, x);
+  return true;
+}
+
+/// How `conformal_height` solves without a factor of another Laplacian: `By_size` takes
+/// the two-level conjugate gradients above 10^5 unknowns (where `Sparse_cholesky` would
+/// take CHOLMOD's supernodal factorization), a factorization below. At 416k unknowns (the
+/// armadillo subdivided twice) the solve takes 0.9 s instead of 2 s, and a copy of the
+/// matrix instead of the factor's 270 MB.
+enum class Modulus_solver { By_size, Factorization, Two_level_cg };
+
+/// Iterations of the two-level solve before it gives way to a factorization: about the
+/// cost of one (20 to 40 on CGAL's scans, 90 on the camel's thin triangles).
+constexpr int two_level_modulus_iterations = 150;
+
 /// The height of the cylinder of radius 1 conformally equivalent to the tube: 2 pi / E,
 /// E the Dirichlet energy of the harmonic function 0 on one boundary and 1 on the other.
 /// `interior_factor`, if given, is a factorization of another Laplacian on the interior
 /// vertices (numbered as `assemble_laplacian` numbers them): the cotangent system is then
 /// solved by conjugate gradients preconditioned with it, at most `max_iterations`
-/// back-substitutions (a dozen on the generated tubes, 40 to 70 on CGAL's scans) instead
-/// of a factorization of its own, which is the fallback. Returns a non-positive number
-/// when the solve fails.
+/// back-substitutions (a dozen on the generated tubes, 40 to 70 on CGAL's scans).
+/// Without it, `solver` says how; a solve that does not converge falls back to a
+/// factorization of its own. Returns a non-positive number when the solve fails.
 inline double conformal_height(const Tube_mesh& mesh, const Sparse_cholesky* interior_factor = nullptr,
-                               int max_iterations = 0)
+                               int max_iterations = 0, Modulus_solver solver = Modulus_solver::By_size)
 {
   const std::vector<double> w = edge_weights(mesh, Cylindrical_weights::Cotangent);
   const Laplacian_system s = assemble_laplacian(mesh, w, interior_vertices(mesh));
   std::vector<double> f(mesh.number_of_vertices());
   for(int i = 0; i < mesh.number_of_vertices(); ++i)
     f[i] = (mesh.boundary[i] == SECOND_BOUNDARY) ? 1.0 : 0.0;
-  if(s.matrix.rows() > 0 &&
-     !(interior_factor != nullptr && max_iterations > 0 &&
-       solve_free_preconditioned(mesh, s, *interior_factor, w, f, max_iterations)))
+  const bool two_level = interior_factor == nullptr &&
+                         (solver == Modulus_solver::Two_level_cg ||
+                          (solver == Modulus_solver::By_size &&
+                           Sparse_cholesky::method_for(s.matrix.rows()) == Sparse_cholesky::Default));
+  const bool solved =
+    s.matrix.rows() == 0 ||
+    (interior_factor != nullptr && max_iterations > 0 &&
+     solve_free_preconditioned(mesh, s, *interior_factor, w, f, max_iterations)) ||
+    (two_level && solve_free_two_level(mesh, s, w, f, two_level_modulus_iterations));
+  if(!solved)
   {
-    Sparse_cholesky solver(Sparse_cholesky::method_for(s.matrix.rows()));
-    if(!solver.factorize(s.matrix) || !solve_free(mesh, s, solver, w, f, nullptr))
+    Sparse_cholesky factor(Sparse_cholesky::method_for(s.matrix.rows()));
+    if(!factor.factorize(s.matrix) || !solve_free(mesh, s, factor, w, f, nullptr))
       return -1;
   }
   double energy = 0;
