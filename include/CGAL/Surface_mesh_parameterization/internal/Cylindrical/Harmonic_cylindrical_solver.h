@@ -332,8 +332,8 @@ inline bool solve_free_two_level(const Tube_mesh& mesh, const Laplacian_system& 
 /// How `conformal_height` solves without a factor of another Laplacian: `By_size` takes
 /// the two-level conjugate gradients above 10^5 unknowns (where `Sparse_cholesky` would
 /// take CHOLMOD's supernodal factorization), a factorization below. At 416k unknowns (the
-/// armadillo subdivided twice) the solve takes 0.9 s instead of 2 s, and a copy of the
-/// matrix instead of the factor's 270 MB.
+/// armadillo subdivided twice) the solve takes 0.7 s instead of 2.3 s, and the run's peak
+/// memory is 210 MB lower (a copy of the matrix instead of the factor).
 enum class Modulus_solver { By_size, Factorization, Two_level_cg };
 
 /// Iterations of the two-level solve before it gives way to a factorization: about the

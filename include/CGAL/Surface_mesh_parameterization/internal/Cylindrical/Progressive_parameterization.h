@@ -90,15 +90,16 @@ struct Progressive_options
   /// method's construction on, on a second thread if there is one, while the progressive
   /// mesh is built: neither needs the other
   bool conformal_height = false;
-  /// conformal_height on a mesh of at least this many vertices, where the input's solve
-  /// takes longer than the progressive mesh: the solve goes on, on a second thread if
-  /// there is one, while the first splits are settled at the modulus of the level with
-  /// `provisional_height_vertices` vertices; once the active mesh has
-  /// `exact_height_fraction` of the vertices, v is rescaled to the input's modulus (a
-  /// point of the split sequence: the same for any number of threads; on one, the solve
-  /// runs there). The provisional modulus was 0.2 to 0.5 % from the input's on four scans
-  /// of 250k to 625k vertices, and the final stretch at most 0.04 % above that of the run
-  /// at the input's modulus throughout.
+  /// conformal_height on a mesh of at least this many vertices: the input's solve goes
+  /// on, on a second thread if there is one, while the first splits are settled at the
+  /// modulus of the level with `provisional_height_vertices` vertices; once the active
+  /// mesh has `exact_height_fraction` of the vertices, v is rescaled to the input's
+  /// modulus (a point of the split sequence: the same for any number of threads; on one,
+  /// the solve runs there). The provisional modulus was 0.2 to 0.5 % from the input's on
+  /// four scans of 250k to 625k vertices, and the final stretch at most 0.04 % above that
+  /// of the run at the input's modulus throughout. Since that solve is no longer a
+  /// factorization it ends before the progressive mesh, but starting the splits at the
+  /// input's modulus was no faster at 832k faces and 0.04 % higher in stretch.
   int deferred_height_vertices = 200000;
   int provisional_height_vertices = 50000;
   double exact_height_fraction = 0.25;
