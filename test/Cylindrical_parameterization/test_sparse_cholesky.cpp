@@ -345,17 +345,24 @@ TEST(TwoLevelCg, SolvesLaplaciansInIterationsThatDoNotGrowWithTheMesh)
   }
 }
 
-// A matrix whose diagonal is not positive is refused before any iteration; a solve that
-// needs more iterations than allowed reports it (the conformal modulus then factorizes);
-// a zero right-hand side is solved by zero.
+// A matrix whose diagonal is not positive is refused before any iteration, and so is a
+// solve without a successful setup, of the wrong size or with a right-hand side that is
+// not finite; a solve that needs more iterations than allowed reports it (the conformal
+// modulus then factorizes); a zero right-hand side is solved by zero.
 TEST(TwoLevelCg, RefusesWhatItCannotSolve)
 {
   Matrix lower = cotangent_laplacian(SMP::Tube_shape::Knot, 4000);
   const Eigen::Index n = lower.rows();
   CI::Two_level_cg cg;
-  ASSERT_TRUE(cg.compute(lower));
   Eigen::VectorXd x;
+  EXPECT_FALSE(cg.solve(Eigen::VectorXd::Ones(n), x, 1e-10, 100)) << "before compute()";
+  ASSERT_TRUE(cg.compute(lower));
   EXPECT_FALSE(cg.solve(Eigen::VectorXd::Ones(n), x, 1e-10, 2));
+  EXPECT_FALSE(cg.solve(Eigen::VectorXd::Ones(n + 1), x, 1e-10, 100));
+  Eigen::VectorXd not_finite = Eigen::VectorXd::Ones(n);
+  not_finite[n / 2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(cg.solve(not_finite, x, 1e-10, 100));
+  ASSERT_TRUE(cg.solve(Eigen::VectorXd::Ones(n), x, 1e-10, 100)) << "and it solves after a refusal";
   ASSERT_TRUE(cg.solve(Eigen::VectorXd::Zero(n), x, 1e-10, 2));
   EXPECT_EQ(cg.iterations(), 0);
   EXPECT_EQ(x, Eigen::VectorXd::Zero(n));
@@ -365,6 +372,7 @@ TEST(TwoLevelCg, RefusesWhatItCannotSolve)
     Matrix broken = lower;
     broken.coeffRef(n / 2, n / 2) = diagonal;
     EXPECT_FALSE(cg.compute(broken)) << diagonal;
+    EXPECT_FALSE(cg.solve(Eigen::VectorXd::Ones(n), x, 1e-10, 100)) << "after a refused setup";
   }
   Matrix missing = lower; // no diagonal entry at all in one row
   missing.prune([n](Eigen::Index row, Eigen::Index column, double) { return !(row == column && row == n / 3); });

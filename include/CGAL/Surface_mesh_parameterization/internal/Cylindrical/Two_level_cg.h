@@ -35,6 +35,7 @@ public:
   bool compute(const Matrix& lower)
   {
     m_solved_iterations = 0;
+    m_coarse.reset();
     if(!copy_rows(lower))
       return false;
     aggregate();
@@ -43,12 +44,15 @@ public:
   }
 
   /// Solves A x = b from x = 0 until the residual is at most `tolerance` times |b|. False
-  /// if that takes more than `max_iterations` or the numbers are not finite.
+  /// if that takes more than `max_iterations`, the numbers are not finite, or `compute()`
+  /// did not succeed.
   bool solve(const Vector& b, Vector& x, double tolerance, int max_iterations)
   {
     const Eigen::Index n = b.size();
     x = Vector::Zero(n);
     const double goal = tolerance * b.norm();
+    if(!m_coarse || n != static_cast<Eigen::Index>(m_inverse_diagonal.size()) || !std::isfinite(goal))
+      return false;
     Vector r = b, z(n), p(n), q(n);
     if(!precondition(r, z))
       return false;
