@@ -14,6 +14,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -28,6 +29,10 @@ class Two_level_cg
 public:
   using Matrix = Eigen::SparseMatrix<double>;
   using Vector = Eigen::VectorXd;
+
+  Two_level_cg() = default;
+  Two_level_cg(const Two_level_cg&) = delete;
+  Two_level_cg& operator=(const Two_level_cg&) = delete;
 
   /// Sets up both levels for the symmetric positive definite `lower` (its lower triangle
   /// is read, as `Sparse_cholesky` reads it). False if the coarse matrix does not
@@ -81,58 +86,26 @@ public:
   int coarse_unknowns() const { return m_aggregates; }
 
 private:
-  // The matrix by rows, both triangles: in each row the entries left of the diagonal,
-  // then the diagonal at m_diagonal[i], then those right of it, each part by column.
+  // The matrix by rows, both triangles (Eigen's row-major copy of the symmetric matrix:
+  // each row's entries by column), and where each row's diagonal is.
   bool copy_rows(const Matrix& lower)
   {
-    const int n = static_cast<int>(lower.rows());
-    std::vector<int> left(n, 0), right(n, 0);
-    for(int c = 0; c < n; ++c)
-      for(Matrix::InnerIterator it(lower, c); it; ++it)
-        if(it.row() > c)
-        {
-          ++left[it.row()];
-          ++right[c];
-        }
-    m_start.assign(n + 1, 0);
+    m_rows = lower.selfadjointView<Eigen::Lower>();
+    m_rows.makeCompressed();
+    const int n = static_cast<int>(m_rows.rows());
+    m_start = m_rows.outerIndexPtr();
+    m_column = m_rows.innerIndexPtr();
+    m_value = m_rows.valuePtr();
     m_diagonal.resize(n);
-    for(int i = 0; i < n; ++i)
-    {
-      m_diagonal[i] = m_start[i] + left[i];
-      m_start[i + 1] = m_diagonal[i] + 1 + right[i];
-    }
-    m_column.assign(m_start[n], -1);
-    m_value.assign(m_start[n], 0.0);
-    std::vector<int> next_left(m_start.begin(), m_start.end() - 1);
-    for(int c = 0; c < n; ++c)
-    {
-      int next_right = m_diagonal[c] + 1;
-      for(Matrix::InnerIterator it(lower, c); it; ++it)
-      {
-        const int r = static_cast<int>(it.row());
-        if(r == c)
-          put(m_diagonal[c], c, it.value());
-        else if(r > c)
-        {
-          put(next_left[r]++, c, it.value());
-          put(next_right++, r, it.value());
-        }
-      }
-    }
     m_inverse_diagonal.resize(n);
     for(int i = 0; i < n; ++i)
     {
-      if(m_column[m_diagonal[i]] != i || !(m_value[m_diagonal[i]] > 0))
+      m_diagonal[i] = static_cast<int>(std::lower_bound(m_column + m_start[i], m_column + m_start[i + 1], i) - m_column);
+      if(m_diagonal[i] == m_start[i + 1] || m_column[m_diagonal[i]] != i || !(m_value[m_diagonal[i]] > 0))
         return false;
       m_inverse_diagonal[i] = 1.0 / m_value[m_diagonal[i]];
     }
     return true;
-  }
-
-  void put(int k, int column, double value)
-  {
-    m_column[k] = column;
-    m_value[k] = value;
   }
 
   // A vertex all of whose strongly coupled neighbours are free takes them into its
@@ -270,8 +243,13 @@ private:
     return true;
   }
 
-  std::vector<int> m_start, m_diagonal, m_column;
-  std::vector<double> m_value, m_inverse_diagonal, m_residual;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> m_rows;
+  // m_rows's arrays, set by copy_rows (the object is neither copied nor moved)
+  const int* m_start = nullptr;
+  const int* m_column = nullptr;
+  const double* m_value = nullptr;
+  std::vector<int> m_diagonal;
+  std::vector<double> m_inverse_diagonal, m_residual;
   std::vector<int> m_aggregate_of;
   int m_aggregates = 0;
   std::unique_ptr<Sparse_cholesky> m_coarse;
