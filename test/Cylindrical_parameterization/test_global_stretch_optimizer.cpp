@@ -3,8 +3,7 @@
 // a valid map with a lower energy and bit-exact boundary rows, the isometry of the
 // straight cylinder, the coarse-level calls inside the progressive method (its cascade of
 // levels), the final sweeps that revisit only where they gained, the conformal height
-// solved beside the progressive mesh (or beside the first splits, which run at a
-// provisional height until it is known), the batches of splits settled at once (independent,
+// solved beside the progressive mesh, the batches of splits settled at once (independent,
 // checked on a replay of their own, and the map of one split at a time), and the
 // progressive result below the linear map's stretch on every generated tube.
 #include <CGAL/Simple_cartesian.h>
@@ -557,34 +556,6 @@ TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheProgressiveMeshIsTheI
     else
       EXPECT_EQ(run.phases[0] + " " + run.phases[1], "progressive_mesh splits");
 #endif
-  }
-  EXPECT_TRUE(same_maps(runs[0].map, runs[1].map));
-}
-
-TEST(GlobalStretchOptimizer, ConformalHeightSolvedBesideTheFirstSplitsReplacesTheProvisionalOne)
-{
-  // On a large mesh the first splits run at the modulus of a coarse level while the
-  // input's is solved; from the point of the split sequence where it replaces it, the
-  // map is at the input's modulus, bit for bit, and it is the same map on one thread
-  // (where the solve runs at that point) and on two.
-  const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Spring, 3000);
-  const double modulus = cyl::conformal_height(mesh);
-  cyl::Progressive_options options;
-  options.deferred_height_vertices = 0; // this small mesh counts as large
-  options.provisional_height_vertices = 100;
-  options.exact_height_fraction = 0.5;
-  const std::vector<Progressive_run> runs = runs_at_conformal_height(mesh, options);
-  for(int threads : {1, 2})
-  {
-    const Progressive_run& run = runs[threads - 1];
-    ASSERT_EQ(run.code, SMP::OK) << run.message;
-    const std::vector<double>& heights = run.statistics.heights;
-    ASSERT_EQ(heights.size(), 2u) << "the provisional height, then the input's modulus";
-    EXPECT_NE(heights.front(), modulus) << "a level of 100 vertices has a modulus of its own";
-    EXPECT_EQ(heights.back(), modulus) << threads << " threads";
-    EXPECT_EQ(run.map.height, modulus) << threads << " threads";
-    const auto check = cyl::check_map(mesh, run.map, cyl::corner_opposites(mesh));
-    EXPECT_TRUE(check.valid) << check.message;
   }
   EXPECT_TRUE(same_maps(runs[0].map, runs[1].map));
 }

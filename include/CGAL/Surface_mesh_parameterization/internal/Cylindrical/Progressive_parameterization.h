@@ -90,19 +90,6 @@ struct Progressive_options
   /// method's construction on, on a second thread if there is one, while the progressive
   /// mesh is built: neither needs the other
   bool conformal_height = false;
-  /// conformal_height on a mesh of at least this many vertices: the input's solve goes
-  /// on, on a second thread if there is one, while the first splits are settled at the
-  /// modulus of the level with `provisional_height_vertices` vertices; once the active
-  /// mesh has `exact_height_fraction` of the vertices, v is rescaled to the input's
-  /// modulus (a point of the split sequence: the same for any number of threads; on one,
-  /// the solve runs there). The provisional modulus was 0.2 to 0.5 % from the input's on
-  /// four scans of 250k to 625k vertices, and the final stretch at most 0.04 % above that
-  /// of the run at the input's modulus throughout. Since that solve is no longer a
-  /// factorization it ends before the progressive mesh, but starting the splits at the
-  /// input's modulus was no faster at 832k faces and 0.04 % higher in stretch.
-  int deferred_height_vertices = 200000;
-  int provisional_height_vertices = 50000;
-  double exact_height_fraction = 0.25;
   /// optimize_height with a height of 0 to start from: the start is the conformal modulus
   /// of the level of the progressive mesh with this many vertices (or of the input, if
   /// smaller), not of the input: the rounds on the height move it to the fixed point
@@ -192,14 +179,6 @@ public:
       m_exact_height_solve.reset(); // the caller chose the height after all
       build();
     }
-    else if(nv >= m_options.deferred_height_vertices)
-    {
-      build();
-      // until the input's modulus replaces it in the splits
-      m_height = conformal_height_of_level(m_options.provisional_height_vertices);
-      if(!(m_height > 0) || !std::isfinite(m_height))
-        m_height = input_conformal_height();
-    }
     else if(m_loop.slots() > 1)
     {
       build(); // beside the solve: the phase "progressive_mesh" holds both
@@ -237,25 +216,9 @@ public:
     bool height_settled = !m_options.optimize_height;
     const std::size_t levels = m_options.global_level_steps.size();
     std::size_t level = 0; // of the global optimizer's cascade, the next to run
-    const std::size_t exact_height_vertices = static_cast<std::size_t>(m_options.exact_height_fraction * nv);
-    const auto exact_height_due = [&](std::size_t active) {
-      return m_exact_height_solve && active >= exact_height_vertices;
-    };
-    // the input's modulus, once solved, in place of the provisional height
-    const auto take_exact_height = [&]() -> Error_code {
-      const double h = input_conformal_height();
-      if(!(h > 0) || !std::isfinite(h))
-      {
-        message = "the conformal modulus could not be computed";
-        return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-      }
-      set_height(h);
-      return OK;
-    };
-    // whether `active` vertices call for the exact height, a global pass, the height or
-    // a level of the cascade
+    // whether `active` vertices call for a global pass, the height or a level of the cascade
     const auto pass_due = [&](std::size_t active) {
-      return exact_height_due(active) || active > m_options.refresh_factor * vertices_at_last_pass ||
+      return active > m_options.refresh_factor * vertices_at_last_pass ||
              (!height_settled && active > static_cast<std::size_t>(m_options.height_settle_vertices)) ||
              (level < levels && active > cascade_level_vertices(level));
     };
@@ -273,8 +236,6 @@ public:
       if(code != OK)
         return code;
       const std::size_t active = m_replay->number_of_active_vertices();
-      if(exact_height_due(active) && (code = take_exact_height()) != OK)
-        return code;
       if(active > m_options.refresh_factor * vertices_at_last_pass)
       {
         update_height();
@@ -299,8 +260,6 @@ public:
       if(((last >> 10) << 10) >= first && !report_progress(0.9 * double(last) / double(splits)))
         return cancelled(message);
     }
-    if(m_exact_height_solve && (code = take_exact_height()) != OK)
-      return code;
     end_phase("splits");
 
     // Final passes: on a mesh smaller than the cascade's last level, the global optimizer
