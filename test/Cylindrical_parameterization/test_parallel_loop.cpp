@@ -1,5 +1,6 @@
 // Tests of the loops on threads (internal/Cylindrical/Parallel_loop.h): sums by blocks
-// are the same for any number of threads, and a side job runs exactly once, on another
+// are the same for any number of threads, a loop in order runs each index once and gives
+// the next to a thread that is free, and a side job runs exactly once, on another
 // thread when there is one, whoever joins it and whenever; what it throws comes out of
 // `join()`, and one that is never joined neither hangs nor runs after its owner is gone.
 #include <CGAL/Surface_mesh_parameterization/internal/Cylindrical/Parallel_loop.h>
@@ -8,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -45,6 +47,44 @@ TEST(ParallelLoop, SumsByBlocksAreTheSameForAnyNumberOfThreads)
     in_order += block;
   }
   EXPECT_EQ(sums[0], in_order);
+}
+
+TEST(ParallelLoop, LoopInOrderHandsTheNextIndexToTheThreadThatIsFree)
+{
+  for(int threads : {1, 2})
+  {
+    const Cyl::Parallel_loop loop(threads);
+    const std::size_t n = 6;
+    std::vector<std::atomic<int>> runs(n);
+    std::vector<std::size_t> taken; // the indices in the order they started, one thread
+    std::mutex mutex;
+    std::atomic<bool> second_started{false}, failed{false};
+    loop.run_in_order(n, [&](std::size_t i, int slot) {
+      if(slot < 0 || slot >= loop.slots())
+        failed = true;
+      ++runs[i];
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        taken.push_back(i);
+      }
+      if(threads == 1)
+        return;
+      // index 0 waits until another thread has taken up index 1: a loop that handed
+      // both to the same thread, or one whole chunk to each, would wait in vain
+      if(i == 1)
+        second_started = true;
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      while(i == 0 && !second_started && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::yield();
+      if(i == 0 && !second_started)
+        failed = true;
+    });
+    EXPECT_FALSE(failed) << threads << " threads";
+    for(std::size_t i = 0; i < n; ++i)
+      EXPECT_EQ(runs[i], 1) << "index " << i << ", " << threads << " threads";
+    if(threads == 1)
+      EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  }
 }
 
 TEST(ParallelLoop, SideJobRunsOnAnotherThreadWhileTheCallerLoops)

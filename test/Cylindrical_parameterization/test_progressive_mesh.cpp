@@ -580,7 +580,8 @@ TEST(ProgressiveMesh, OrderedStarOfInput)
   EXPECT_EQ(b.faces.size() + 1, b.neighbors.size());
 }
 
-// A mesh large enough for bands (here of 500 vertices, 8 of them, in two rounds): every
+// A mesh large enough for bands (here of 500 vertices, 8 of them, then 9 shifted by half a
+// band, a half band at each end): every
 // state is still a valid tube down to the prism, the bands did collapse (the sequence is
 // not the one without them), so did the second round's (not the one of the first round
 // alone), and bands run on threads of their own give the same progressive mesh.
@@ -590,6 +591,7 @@ TEST(ProgressiveMesh, BandsCollapsedAtTheSameTimeKeepEveryStateATubeAndDoNotDepe
   random_flips(m, 400, 32);
   Cyl::Progressive_mesh_options banded, whole, one_round;
   banded.band_vertices = one_round.band_vertices = 500;
+  banded.band_min_vertices = one_round.band_min_vertices = 0;
   ASSERT_EQ(banded.band_rounds, 2);
   one_round.band_rounds = 1;
   whole.band_vertices = 0;

@@ -75,6 +75,33 @@ public:
       body(i, 0);
   }
 
+  /// `body(i, slot)` for every `i` in `[0, n)`, in index order: each thread takes the next
+  /// index when it is free. For a few long iterations (the longest first), where chunks
+  /// could leave the last one to a thread that started late while the others wait.
+  template <class Body>
+  void run_in_order(std::size_t n, const Body& body) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_arena && n > 1)
+    {
+      std::atomic<std::size_t> next{0};
+      isolated([&] {
+        tbb::parallel_for(
+          tbb::blocked_range<int>(0, m_slots, 1),
+          [&](const tbb::blocked_range<int>&) {
+            const int slot = tbb::this_task_arena::current_thread_index();
+            for(std::size_t i = next++; i < n; i = next++)
+              body(i, slot);
+          },
+          tbb::simple_partitioner());
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i)
+      body(i, 0);
+  }
+
   /// The number of blocks of `size` indices that cover `[0, n)`.
   static std::size_t blocks(std::size_t n, std::size_t size) { return (n + size - 1) / size; }
 

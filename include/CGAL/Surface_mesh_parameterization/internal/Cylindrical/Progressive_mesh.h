@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -87,12 +88,16 @@ struct Progressive_mesh_options
   /// Every heap key exact (the cost of the cheapest legal target), none a lower bound:
   /// slower, the same collapse sequence (for tests).
   bool exact_keys = false;
-  /// Meshes of at least twice this many vertices are first decimated in bands of this
-  /// many consecutive vertex ids, on their own and at the same time when the caller
-  /// allows it (see `Builder::collapse_in_bands`); 0: never. (The 832k-face armadillo in
-  /// breadth-first order: 3.0 s without bands, 2.2 s with them on one thread, as a band's
-  /// heap and arrays stay in cache, 1.7 s on two.)
-  int band_vertices = 100000;
+  /// Meshes of at least this many vertices are first decimated in bands of about
+  /// `band_vertices` consecutive vertex ids, on their own and at the same time when the
+  /// caller allows it (see `Builder::collapse_in_bands`); 0 bands: never. (The 832k-face
+  /// armadillo in breadth-first order: 3.0 s without bands, 2.2 s with them on one
+  /// thread, as a band's heap and arrays stay in cache, 1.7 s on two.) Bands of 50000
+  /// rather than 100000 give two threads 8 to share instead of 4, one of them busy with
+  /// the height's solve at first: with 4, the last band of the first round kept the
+  /// other thread idle for a fifth of the phase.
+  int band_min_vertices = 200000;
+  int band_vertices = 50000;
   /// ... each band down to this fraction of its vertices
   int band_reduction = 8;
   /// ... in this many rounds, each one's bands shifted by half a band from the one
@@ -248,7 +253,7 @@ public:
   {
     init();
     for(int round = 0; round < m_options.band_rounds; ++round)
-      collapse_in_bands((round % 2) * (m_options.band_vertices / 2));
+      collapse_in_bands(round % 2 == 1);
     Front& fr = m_front;
     for(int v = 0; v < m_n; ++v)
       if(m_alive[v]) schedule_vertex(fr, v);
@@ -348,17 +353,22 @@ private:
   /// interior vertices whose neighbours are all in the band; the faces and vertices such a
   /// collapse reads or writes are then all in the band, so the bands' collapses commute,
   /// and merged in the order of their costs they are one sequence of the whole mesh. The
-  /// bands depend only on the mesh, not on the threads; band `b` holds the ids from
-  /// `b * band_vertices - shift` on (the first from 0, the last to the end). A round's
+  /// bands depend only on the mesh, not on the threads: `n / band_vertices` of equal width
+  /// cover the ids, and a `shifted` round's are moved by half a width (so that its borders
+  /// lie inside the bands of the round before, with a half band at each end). A round's
   /// sequence follows the one before. The cheapest-first run on the whole mesh then goes
   /// on from there, every alive vertex scheduled anew (which also resets the bands' exact
   /// keys and targets).
-  void collapse_in_bands(int shift)
+  void collapse_in_bands(bool shifted)
   {
     const int size = m_options.band_vertices;
-    if(!(size > 0) || m_n < 2 * size) return;
-    const int bands = m_n / size; // the last one takes the rest
-    const auto band_of = [bands, size, shift](int v) { return std::min(bands - 1, (v + shift) / size); };
+    if(!(size > 0) || m_n < std::max(m_options.band_min_vertices, 2 * size)) return;
+    const int width = (m_n + m_n / size - 1) / (m_n / size);
+    const int shift = shifted ? width / 2 : 0;
+    const int bands = (m_n - 1 + shift) / width + 1;
+    const auto band_of = [width, shift](int v) { return (v + shift) / width; };
+    const auto begin_of = [&](int band) { return std::max(0, band * width - shift); };
+    const auto end_of = [&](int band) { return std::min(m_n, (band + 1) * width - shift); };
     std::vector<char> movable(m_n, 0);
     for(int v = 0; v < m_n; ++v)
       movable[v] = m_alive[v] && label(v) == INTERIOR;
@@ -369,15 +379,20 @@ private:
       for(int i = 0; i < 3; ++i)
         if(band_of(t[i]) != band_of(t[(i + 1) % 3])) movable[t[i]] = movable[t[(i + 1) % 3]] = 0;
     }
+    // the wide bands first, so that a half band ends the round
+    std::vector<int> order(bands);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return end_of(a) - begin_of(a) > end_of(b) - begin_of(b); });
     std::vector<std::unique_ptr<Front>> fronts(bands);
-    m_run_each(static_cast<std::size_t>(bands), [&](std::size_t b) {
-      fronts[b].reset(new Front(m_n));
-      Front& fr = *fronts[b];
+    m_run_each(static_cast<std::size_t>(bands), [&](std::size_t i) {
+      const int band = order[i];
+      fronts[band].reset(new Front(m_n));
+      Front& fr = *fronts[band];
       fr.movable = &movable;
       fr.stamp = m_front.stamp; // above the marks of the rounds before
       fr.stamp2 = m_front.stamp2;
-      const int band = static_cast<int>(b);
-      const int begin = std::max(0, band * size - shift), end = (band == bands - 1) ? m_n : (band + 1) * size - shift;
+      const int begin = begin_of(band), end = end_of(band);
       int left = 0;
       for(int v = begin; v < end; ++v)
         if(movable[v]) {
@@ -717,9 +732,10 @@ private:
 /// with the geometric check off (`forced_collapses` counts these); when no legal collapse
 /// is left the base is returned as it is, with `reached_prism == false` if it has more
 /// than 6 vertices. Vertices without faces are ignored (in no base, no split). A mesh of
-/// at least `2 * options.band_vertices` vertices is first decimated in bands of
-/// consecutive vertex ids, through `run_each` (at the same time, if it runs them so);
-/// the sequence does not depend on how `run_each` runs them.
+/// at least `options.band_min_vertices` vertices (and twice `options.band_vertices`) is
+/// first decimated in bands of consecutive vertex ids, through `run_each` (at the same
+/// time, if it runs them so; the widest first); the sequence does not depend on how
+/// `run_each` runs them.
 ///
 /// \pre `mesh` satisfies the input contract: manifold, consistently oriented, two
 /// boundary loops of at least 3 vertices labelled in `mesh.boundary`, Euler

@@ -167,10 +167,10 @@ public:
     m_height = map.height;
     const auto build = [this] {
       // its bands (the mesh is in breadth-first order: each one a stretch of the tube) on
-      // the threads of the loop
+      // the threads of the loop, each taking the next band when it is free
       m_pm = build_progressive_mesh(m_mesh, Progressive_mesh_options(),
                                     [this](std::size_t n, const std::function<void(std::size_t)>& body) {
-                                      m_loop.run(n, [&body](std::size_t band, int) { body(band); }, 1);
+                                      m_loop.run_in_order(n, [&body](std::size_t band, int) { body(band); });
                                     });
     };
     const bool input_modulus = m_options.conformal_height && !(m_height > 0);
