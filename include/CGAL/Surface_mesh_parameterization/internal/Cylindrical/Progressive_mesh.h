@@ -90,7 +90,7 @@ struct Progressive_mesh_options
   bool exact_keys = false;
   /// Meshes of at least this many vertices are first decimated in bands of about
   /// `band_vertices` consecutive vertex ids, on their own and at the same time when the
-  /// caller allows it (see `Builder::collapse_in_bands`); 0 bands: never. (The 832k-face
+  /// caller allows it (see `Builder::collapse_in_bands`); `band_vertices` 0: never. (The 832k-face
   /// armadillo in breadth-first order: 3.0 s without bands, 2.2 s with them on one
   /// thread, as a band's heap and arrays stay in cache, 1.7 s on two.) Bands of 50000
   /// rather than 100000 give two threads 8 to share instead of 4, one of them busy with
@@ -149,51 +149,62 @@ inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[
 inline int index_in(const Triangle& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1)); }
 inline bool contains(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 
-/// An indexed binary min-heap of vertices keyed by (cost, vertex id): a total order, so
-/// the collapse sequence does not depend on the heap's history.
+/// An indexed binary min-heap of the vertices `[first, first + count)` keyed by (cost,
+/// vertex id): a total order, so the collapse sequence does not depend on the heap's
+/// history. A band's heap indexes only the band's vertices.
 class Vertex_heap
 {
 public:
-  explicit Vertex_heap(int n) : m_pos(n, -1), m_key(n, 0.0) {}
+  Vertex_heap(int first, int count) : m_first(first), m_pos(count, -1), m_key(count, 0.0) {}
   bool empty() const { return m_heap.empty(); }
   int top() const { return m_heap.front(); }
-  bool contains(int v) const { return m_pos[v] >= 0; }
-  double key(int v) const { return m_key[v]; }
+  bool contains(int v) const { return pos(v) >= 0; }
+  double key(int v) const { return m_key[index(v)]; }
   void set(int v, double key)
   {
-    if(m_pos[v] < 0) {
-      m_key[v] = key;
-      m_pos[v] = static_cast<int>(m_heap.size());
+    if(pos(v) < 0) {
+      m_key[index(v)] = key;
+      pos(v) = static_cast<int>(m_heap.size());
       m_heap.push_back(v);
-      up(m_pos[v]);
+      up(pos(v));
     } else {
-      const double old = m_key[v];
-      m_key[v] = key;
-      if(less_key(key, v, old, v)) up(m_pos[v]); else down(m_pos[v]);
+      const double old = m_key[index(v)];
+      m_key[index(v)] = key;
+      if(less_key(key, v, old, v)) up(pos(v)); else down(pos(v));
     }
   }
   void remove(int v)
   {
-    const int i = m_pos[v];
+    const int i = pos(v);
     if(i < 0) return;
     const int last = m_heap.back();
     m_heap.pop_back();
-    m_pos[v] = -1;
+    pos(v) = -1;
     if(last == v) return;
     m_heap[i] = last;
-    m_pos[last] = i;
+    pos(last) = i;
     up(i);
-    down(m_pos[last]);
+    down(pos(last));
   }
 
 private:
+  std::size_t index(int v) const
+  {
+    assert(v >= m_first && v - m_first < static_cast<int>(m_pos.size()));
+    return static_cast<std::size_t>(v - m_first);
+  }
+  int& pos(int v) { return m_pos[index(v)]; }
+  int pos(int v) const { return m_pos[index(v)]; }
   static bool less_key(double ka, int a, double kb, int b) { return ka < kb || (ka == kb && a < b); }
-  bool less(int i, int j) const { return less_key(m_key[m_heap[i]], m_heap[i], m_key[m_heap[j]], m_heap[j]); }
+  bool less(int i, int j) const
+  {
+    return less_key(m_key[index(m_heap[i])], m_heap[i], m_key[index(m_heap[j])], m_heap[j]);
+  }
   void swap_at(int i, int j)
   {
     std::swap(m_heap[i], m_heap[j]);
-    m_pos[m_heap[i]] = i;
-    m_pos[m_heap[j]] = j;
+    pos(m_heap[i]) = i;
+    pos(m_heap[j]) = j;
   }
   void up(int i)
   {
@@ -216,7 +227,8 @@ private:
       i = c;
     }
   }
-  std::vector<int> m_heap, m_pos;
+  int m_first;
+  std::vector<int> m_heap, m_pos; // m_pos and m_key by vertex - m_first
   std::vector<double> m_key;
 };
 
@@ -243,7 +255,7 @@ public:
   Builder(const Tube_mesh& mesh, const Progressive_mesh_options& options, const Run_each& run_each)
     : m_mesh(mesh), m_options(options), m_run_each(run_each), m_n(mesh.number_of_vertices()),
       m_faces(mesh.faces), m_face_alive(mesh.faces.size(), 1), m_vf(m_n), m_q(m_n),
-      m_alive(m_n, 0), m_target(m_n, -1), m_exact(m_n, 0), m_mark(m_n, 0), m_mark2(m_n, 0), m_front(m_n)
+      m_alive(m_n, 0), m_target(m_n, -1), m_exact(m_n, 0), m_mark(m_n, 0), m_mark2(m_n, 0), m_front(0, m_n)
   {
     m_geometric = options.max_normal_angle >= 0;
     m_cos_max = std::cos(options.max_normal_angle * 3.14159265358979323846 / 180.0);
@@ -280,7 +292,7 @@ private:
   /// made. With `movable`, only vertices marked there are removed or kept (a band).
   struct Front
   {
-    explicit Front(int n) : heap(n) {}
+    Front(int first, int count) : heap(first, count) {}
     Vertex_heap heap;
     unsigned stamp = 0, stamp2 = 0;
     std::vector<int> nbrs, ring;
@@ -363,7 +375,8 @@ private:
   {
     const int size = m_options.band_vertices;
     if(!(size > 0) || m_n < std::max(m_options.band_min_vertices, 2 * size)) return;
-    const int width = (m_n + m_n / size - 1) / (m_n / size);
+    const int count = m_n / size; // at least 2
+    const int width = (m_n + count - 1) / count;
     const int shift = shifted ? width / 2 : 0;
     const int bands = (m_n - 1 + shift) / width + 1;
     const auto band_of = [width, shift](int v) { return (v + shift) / width; };
@@ -387,12 +400,12 @@ private:
     std::vector<std::unique_ptr<Front>> fronts(bands);
     m_run_each(static_cast<std::size_t>(bands), [&](std::size_t i) {
       const int band = order[i];
-      fronts[band].reset(new Front(m_n));
+      const int begin = begin_of(band), end = end_of(band);
+      fronts[band].reset(new Front(begin, end - begin)); // a band moves only its own vertices
       Front& fr = *fronts[band];
       fr.movable = &movable;
       fr.stamp = m_front.stamp; // above the marks of the rounds before
       fr.stamp2 = m_front.stamp2;
-      const int begin = begin_of(band), end = end_of(band);
       int left = 0;
       for(int v = begin; v < end; ++v)
         if(movable[v]) {
@@ -400,11 +413,20 @@ private:
           ++left;
         }
       const int stop = left / m_options.band_reduction;
+      fr.splits.reserve(left - stop); // no copies as they grow
+      fr.keys.reserve(left - stop);
       while(left > stop && !fr.heap.empty())
         if(collapse_cheapest(fr)) --left;
-      fr.heap = Vertex_heap(0); // its memory back before the others finish
+      fr.heap = Vertex_heap(0, 0); // its memory back before the others finish
     });
     // merge by (cost, band); the stamps go on above every band's
+    std::size_t splits = m_front.splits.size(), changed = m_front.changed.size();
+    for(const auto& fr : fronts) {
+      splits += fr->splits.size();
+      changed += fr->changed.size();
+    }
+    m_front.splits.reserve(splits);
+    m_front.changed.reserve(changed);
     std::vector<std::size_t> next(bands, 0);
     for(;;) {
       int best = -1;
