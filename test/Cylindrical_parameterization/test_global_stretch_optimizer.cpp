@@ -631,7 +631,8 @@ namespace {
 TEST(ProgressiveSplits, BatchesOfDisjointRegionsGiveTheMapOfOneSplitAtATime)
 {
   // Consecutive splits with disjoint regions are applied together and settled in
-  // parallel (or in order, on one thread, after the later ones' topology changed): the
+  // parallel, each as soon as it is applied while the main thread applies the later
+  // ones (or in order, on one thread, after the later ones' topology changed): the
   // batches must be independent, checked on a replay of their own, the map must be that
   // of one split at a time, bit for bit, and the batches must be real.
   const cyl::Tube_mesh mesh = tube_of_about(SMP::Tube_shape::Knot, 40000);

@@ -31,10 +31,12 @@
 #include <algorithm>
 #include <cassert>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <chrono>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -224,15 +226,21 @@ public:
     };
     const std::size_t batch_limit = split_batch_limit();
     m_batcher.claim(*m_replay, 0, batch_limit);
+    const bool pipelined = batch_limit > 1 && m_loop.slots() > 1;
     while(!m_replay->done())
     {
       const std::size_t first = m_replay->next_split_index();
-      apply_claimed_splits(pass_due);
-      // while the batch is settled, the next one is claimed: the topology stays as it is
-      const std::size_t next = m_replay->next_split_index();
-      if(batch_limit == 1)
-        prefetch_next_splits(next); // with batches, claiming them fetches their regions
-      code = settle_split_batch(message, [&] { m_batcher.claim(*m_replay, next, batch_limit); });
+      if(pipelined)
+        code = apply_and_settle_split_batch(pass_due, batch_limit, message);
+      else
+      {
+        apply_claimed_splits(pass_due);
+        // while the batch is settled, the next one is claimed: the topology stays as it is
+        const std::size_t next = m_replay->next_split_index();
+        if(batch_limit == 1)
+          prefetch_next_splits(next); // with batches, claiming them fetches their regions
+        code = settle_split_batch(message, [&] { m_batcher.claim(*m_replay, next, batch_limit); });
+      }
       if(code != OK)
         return code;
       const std::size_t active = m_replay->number_of_active_vertices();
@@ -843,15 +851,80 @@ private:
     {
       assert(i == m_replay->next_split_index());
       (void)i;
-      const Vertex_split& s = m_replay->apply_next_split();
-      m_area += face_area(s.left_face) + (s.right_face >= 0 ? face_area(s.right_face) : 0.0);
-      Pending_split pending;
-      pending.split = &s;
-      pending.scale = surface_scale(m_area, m_height);
-      m_pending.push_back(pending);
+      m_pending.push_back(apply_next_split());
       if(stop(static_cast<std::size_t>(m_replay->number_of_active_vertices())))
         break;
     }
+  }
+
+  /// Applies the replay's next split: its new vertex to place, with the energy's scale.
+  Pending_split apply_next_split()
+  {
+    const Vertex_split& s = m_replay->apply_next_split();
+    m_area += face_area(s.left_face) + (s.right_face >= 0 ? face_area(s.right_face) : 0.0);
+    Pending_split pending;
+    pending.split = &s;
+    pending.scale = surface_scale(m_area, m_height);
+    return pending;
+  }
+
+  /// On two threads or more, the same as `apply_claimed_splits` then `settle_split_batch`
+  /// claiming the next batch, but each split is settled as soon as it is applied, while
+  /// this thread applies the rest: the other threads no longer wait for the whole batch.
+  /// The map is the same: the claim made the batch's regions disjoint (Split_batcher.h),
+  /// so settling a split reads nothing that applying another one writes.
+  template <class Stop>
+  Error_code apply_and_settle_split_batch(const Stop& stop, std::size_t batch_limit, std::string& message)
+  {
+    const std::size_t claimed = m_batcher.batch().size();
+    m_pending.assign(claimed, Pending_split());
+    std::atomic<std::size_t> applied{0}, batch_size{claimed}; // `stop` may end the batch early
+    const auto apply_then_claim = [&] {
+      std::size_t k = 0;
+      try
+      {
+        for(std::size_t i : m_batcher.batch())
+        {
+          assert(i == m_replay->next_split_index());
+          (void)i;
+          m_pending[k++] = apply_next_split();
+          const bool last = stop(static_cast<std::size_t>(m_replay->number_of_active_vertices()));
+          if(last)
+            batch_size.store(k, std::memory_order_release);
+          applied.store(k, std::memory_order_release);
+          if(last)
+            break;
+        }
+      }
+      catch(...) // out of memory: the threads waiting for a split must not wait forever
+      {
+        batch_size.store(applied.load());
+        throw;
+      }
+      m_batcher.claim(*m_replay, m_replay->next_split_index(), batch_limit);
+    };
+    const auto wait_until_applied = [&](std::size_t k) { // false: beyond the batch's end
+      for(int spins = 0; k >= applied.load(std::memory_order_acquire); ++spins)
+      {
+        if(k >= batch_size.load(std::memory_order_acquire))
+          return false;
+        if(spins > 64)
+          std::this_thread::yield();
+      }
+      return true;
+    };
+    m_loop.run_beside(
+      claimed,
+      [&](std::size_t k, int slot) {
+        if(!wait_until_applied(k))
+          return;
+        if(k + 1 < applied.load(std::memory_order_acquire)) // most often the next one of this thread
+          prefetch_new_vertex_ring(*m_pending[k + 1].split);
+        settle_pending(k, slot);
+      },
+      apply_then_claim);
+    m_pending.resize(batch_size.load());
+    return settled_batch(message);
   }
 
   /// Splits one at a time: while split `next - 1` is settled, the regions of `next` and
@@ -898,10 +971,21 @@ private:
       [this](std::size_t k, int slot) {
         if(k + 1 < m_pending.size()) // most often the next one of this thread
           prefetch_new_vertex_ring(*m_pending[k + 1].split);
-        Pending_split& p = m_pending[k];
-        p.code = settle_split(*p.split, p.scale, m_workspaces[slot], p.exact, p.message);
+        settle_pending(k, slot);
       },
       beside);
+    return settled_batch(message);
+  }
+
+  void settle_pending(std::size_t k, int slot)
+  {
+    Pending_split& p = m_pending[k];
+    p.code = settle_split(*p.split, p.scale, m_workspaces[slot], p.exact, p.message);
+  }
+
+  /// The batch's statistics; the error of its first split that failed, if any.
+  Error_code settled_batch(std::string& message)
+  {
     m_statistics.split_batch_sizes.push_back(static_cast<int>(m_pending.size()));
     for(const Pending_split& p : m_pending)
     {
