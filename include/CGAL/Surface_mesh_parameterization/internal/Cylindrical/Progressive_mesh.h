@@ -90,12 +90,12 @@ struct Progressive_mesh_options
   bool exact_keys = false;
   /// Meshes of at least this many vertices are first decimated in bands of about
   /// `band_vertices` consecutive vertex ids, on their own and at the same time when the
-  /// caller allows it (see `Builder::collapse_in_bands`); `band_vertices` 0: never. (The 832k-face
-  /// armadillo in breadth-first order: 3.0 s without bands, 2.2 s with them on one
-  /// thread, as a band's heap and arrays stay in cache, 1.7 s on two.) Bands of 50000
-  /// rather than 100000 give two threads 8 to share instead of 4, one of them busy with
-  /// the height's solve at first: with 4, the last band of the first round kept the
-  /// other thread idle for a fifth of the phase.
+  /// caller allows it (see `Builder::collapse_in_bands`); `band_vertices` 0: never.
+  /// (The 832k-face armadillo in breadth-first order: 3.0 s without bands, 2.2 s with
+  /// them on one thread, as a band's heap and arrays stay in cache, 1.7 s on two.)
+  /// Bands of 50000 rather than 100000 give two threads 8 to share instead of 4, one of
+  /// them busy with the height's solve at first: with 4, the last band of the first
+  /// round kept the other thread idle for a fifth of the phase.
   int band_min_vertices = 200000;
   int band_vertices = 50000;
   /// ... each band down to this fraction of its vertices
