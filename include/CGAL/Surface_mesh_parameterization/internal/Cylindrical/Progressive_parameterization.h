@@ -234,7 +234,8 @@ public:
         code = apply_and_settle_split_batch(pass_due, batch_limit, message);
       else
       {
-        apply_claimed_splits(pass_due);
+        m_pending.assign(m_batcher.batch().size(), Pending_split());
+        m_pending.resize(apply_claimed_splits(pass_due, [](std::size_t, bool) {}));
         // while the batch is settled, the next one is claimed: the topology stays as it is
         const std::size_t next = m_replay->next_split_index();
         if(batch_limit == 1)
@@ -841,20 +842,24 @@ private:
     std::string message;
   };
 
-  /// Applies the claimed splits in order, up to the first after which `stop(active
-  /// vertices)` holds (a prefix of a batch is a batch).
-  template <class Stop>
-  void apply_claimed_splits(const Stop& stop)
+  /// Applies the claimed splits in order into `m_pending` (a slot for each), up to the
+  /// first after which `stop(active vertices)` holds (a prefix of a batch is a batch),
+  /// calling `applied(k, last)` once `k` are; returns how many were applied.
+  template <class Stop, class Applied>
+  std::size_t apply_claimed_splits(const Stop& stop, const Applied& applied)
   {
-    m_pending.clear();
+    std::size_t k = 0;
     for(std::size_t i : m_batcher.batch())
     {
       assert(i == m_replay->next_split_index());
       (void)i;
-      m_pending.push_back(apply_next_split());
-      if(stop(static_cast<std::size_t>(m_replay->number_of_active_vertices())))
+      m_pending[k++] = apply_next_split();
+      const bool last = stop(static_cast<std::size_t>(m_replay->number_of_active_vertices()));
+      applied(k, last);
+      if(last)
         break;
     }
+    return k;
   }
 
   /// Applies the replay's next split: its new vertex to place, with the energy's scale.
@@ -880,21 +885,13 @@ private:
     m_pending.assign(claimed, Pending_split());
     std::atomic<std::size_t> applied{0}, batch_size{claimed}; // `stop` may end the batch early
     const auto apply_then_claim = [&] {
-      std::size_t k = 0;
       try
       {
-        for(std::size_t i : m_batcher.batch())
-        {
-          assert(i == m_replay->next_split_index());
-          (void)i;
-          m_pending[k++] = apply_next_split();
-          const bool last = stop(static_cast<std::size_t>(m_replay->number_of_active_vertices()));
+        apply_claimed_splits(stop, [&](std::size_t k, bool last) {
           if(last)
             batch_size.store(k, std::memory_order_release);
           applied.store(k, std::memory_order_release);
-          if(last)
-            break;
-        }
+        });
       }
       catch(...) // out of memory: the threads waiting for a split must not wait forever
       {
