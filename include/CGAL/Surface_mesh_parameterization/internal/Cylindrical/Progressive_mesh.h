@@ -306,6 +306,7 @@ private:
 
   void init()
   {
+    m_front.splits.reserve(m_n); // every collapse removes a vertex: no copies as they grow
     const int nf = static_cast<int>(m_faces.size());
     std::vector<int> degree(m_n, 0);
     for(const Triangle& t : m_faces)
@@ -420,13 +421,6 @@ private:
       fr.heap = Vertex_heap(0, 0); // its memory back before the others finish
     });
     // merge by (cost, band); the stamps go on above every band's
-    std::size_t splits = m_front.splits.size(), changed = m_front.changed.size();
-    for(const auto& fr : fronts) {
-      splits += fr->splits.size();
-      changed += fr->changed.size();
-    }
-    m_front.splits.reserve(splits);
-    m_front.changed.reserve(changed);
     std::vector<std::size_t> next(bands, 0);
     for(;;) {
       int best = -1;
