@@ -32,6 +32,15 @@ inline Pair operator*(Pair a, Pair b) { return {_mm_mul_pd(a.v, b.v)}; }
 inline Pair operator/(Pair a, Pair b) { return {_mm_div_pd(a.v, b.v)}; }
 inline Pair abs(Pair a) { return {_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)}; }
 inline Pair sqrt(Pair a) { return {_mm_sqrt_pd(a.v)}; }
+inline Pair operator-(Pair a) { return {_mm_xor_pd(_mm_set1_pd(-0.0), a.v)}; }
+/// lane by lane `a < b ? a : b`, as `std::min(b, a)`: `b` when either is NaN
+inline Pair min(Pair a, Pair b) { return {_mm_min_pd(a.v, b.v)}; }
+/// lane by lane `m < 0 ? a : b`
+inline Pair if_negative(Pair m, Pair a, Pair b)
+{
+  const __m128d mask = _mm_cmplt_pd(m.v, _mm_setzero_pd());
+  return {_mm_or_pd(_mm_and_pd(mask, a.v), _mm_andnot_pd(mask, b.v))};
+}
 #else
 struct Pair
 {
@@ -47,6 +56,9 @@ inline Pair operator*(Pair a, Pair b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1
 inline Pair operator/(Pair a, Pair b) { return {{a.v[0] / b.v[0], a.v[1] / b.v[1]}}; }
 inline Pair abs(Pair a) { return {{std::abs(a.v[0]), std::abs(a.v[1])}}; }
 inline Pair sqrt(Pair a) { return {{std::sqrt(a.v[0]), std::sqrt(a.v[1])}}; }
+inline Pair operator-(Pair a) { return {{-a.v[0], -a.v[1]}}; }
+inline Pair min(Pair a, Pair b) { return {{a.v[0] < b.v[0] ? a.v[0] : b.v[0], a.v[1] < b.v[1] ? a.v[1] : b.v[1]}}; }
+inline Pair if_negative(Pair m, Pair a, Pair b) { return {{m.v[0] < 0 ? a.v[0] : b.v[0], m.v[1] < 0 ? a.v[1] : b.v[1]}}; }
 #endif
 
 } // namespace double_pair

@@ -165,24 +165,26 @@ public:
 
   /// The least `D(x, y) / -(grad D · (dx, dy))` over the faces whose `D` decreases along
   /// `(dx, dy)` (`+infinity` if none does): the step at which the first face degenerates.
+  /// Without a branch per face: which faces decrease is unpredictable, and with the
+  /// branches this loop took as long as the energy's with its gradient and Hessian (52k-face
+  /// armadillo, one core: the splits 5 % shorter without). The copy that pairs a last,
+  /// unpaired face gives its value again, which leaves the least as it is.
   double max_positive_step(double x, double y, double dx, double dy) const
   {
     using namespace double_pair;
     const Pair px = broadcast(x), py = broadcast(y), pdx = broadcast(dx), pdy = broadcast(dy);
-    double t_max = std::numeric_limits<double>::infinity();
+    const Pair infinity = broadcast(std::numeric_limits<double>::infinity());
+    Pair t_max = infinity;
     for(std::size_t i = 0; i < m_size; i += 2)
     {
       const Pair x1 = field(X1, i), y1 = field(Y1, i), x2 = field(X2, i), y2 = field(Y2, i);
       const Pair dd = (y1 - y2) * pdx + (x2 - x1) * pdy;
       const Pair d = (x1 - px) * (y2 - py) - (x2 - px) * (y1 - py);
-      double terms[2][2];
-      store(terms[0], dd);
-      store(terms[1], d);
-      for(std::size_t lane = 0; lane < 2 && i + lane < m_size; ++lane)
-        if(terms[0][lane] < 0)
-          t_max = (std::min)(t_max, terms[1][lane] / -terms[0][lane]);
+      t_max = min(if_negative(dd, d / -dd, infinity), t_max);
     }
-    return t_max;
+    double lanes[2];
+    store(lanes, t_max);
+    return (std::min)(lanes[0], lanes[1]);
   }
 
 private:
