@@ -352,7 +352,6 @@ inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, 
 
   const double period = Cylinder_domain_traits::unrolled_period();
   const double scale = surface_scale(surface_area(mesh), map.height);
-  auto index_of = [](const Triangle& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); };
   auto energy = [&]() {
     double e = 0;
     for(int f = 0; f < nf; ++f)
@@ -409,8 +408,8 @@ inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, 
       ring.scale = scale;
       auto add = [&](int f, int neighbour) {
         const Triangle& t = mesh.faces[f];
-        const double du = (map.u[neighbour] + offset[3 * f + index_of(t, neighbour)]) -
-                          (map.u[vertex] + offset[3 * f + index_of(t, vertex)]);
+        const double du = (map.u[neighbour] + offset[3 * f + corner_of(t, neighbour)]) -
+                          (map.u[vertex] + offset[3 * f + corner_of(t, vertex)]);
         ring.points.push_back({period * du, map.v[neighbour]});
         ring.points_3.push_back(mesh.points[neighbour]);
       };
@@ -431,7 +430,7 @@ inline Cylinder_optimization_result optimize_on_cylinder(const Tube_mesh& mesh, 
         map.v[vertex] = r.point[1];
       if(turns != 0)
         for(int f : replay.incident_faces(vertex))
-          offset[3 * f + index_of(mesh.faces[f], vertex)] += turns;
+          offset[3 * f + corner_of(mesh.faces[f], vertex)] += turns;
     }
     ++result.sweeps;
     e -= decrease;

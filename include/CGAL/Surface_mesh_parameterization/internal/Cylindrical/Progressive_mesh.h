@@ -146,7 +146,6 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
 }
 inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-inline int index_in(const Triangle& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1)); }
 inline bool contains(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 
 /// An indexed binary min-heap of the vertices `[first, first + count)` keyed by (cost,
@@ -550,7 +549,7 @@ private:
     for(int f : m_vf[r]) {
       const Triangle& t = m_faces[f];
       if(contains(t, k)) continue;
-      const int i = index_in(t, r);
+      const int i = corner_of(t, r);
       const Vec3& a = p[t[(i + 1) % 3]];
       const Vec3& b = p[t[(i + 2) % 3]];
       const Vec3 ea = sub(a, p[r]), eb = sub(b, p[r]);
@@ -651,7 +650,7 @@ private:
     if(n_edge_faces == 2) {
       s.right_face = edge_faces[1];
       const Triangle& t = m_faces[s.left_face];
-      if(t[(index_in(t, r) + 1) % 3] != k) std::swap(s.left_face, s.right_face);
+      if(t[(corner_of(t, r) + 1) % 3] != k) std::swap(s.left_face, s.right_face);
     }
     for(int i = 0; i < n_edge_faces; ++i) {
       const int f = edge_faces[i];
@@ -663,7 +662,7 @@ private:
     for(int f : m_vf[r]) {
       if(!m_face_alive[f]) continue;
       Triangle& t = m_faces[f];
-      t[index_in(t, r)] = k;
+      t[corner_of(t, r)] = k;
       m_vf[k].push_back(f);
       fr.changed.push_back(f);
     }
@@ -833,7 +832,7 @@ public:
     for(int i = s.changed_begin; i < s.changed_end; ++i) {
       const int f = m_pm.changed_faces[i];
       Triangle& t = m_faces[f];
-      t[progressive_mesh_impl::index_in(t, k)] = r;
+      t[corner_of(t, k)] = r;
       m_vf[r].push_back(f);
     }
     std::vector<int>& fk = m_vf[k];
@@ -874,7 +873,7 @@ public:
     const unsigned s = ++scratch.stamp;
     for(int f : fv) {
       const Triangle& t = m_faces[f];
-      const int i = progressive_mesh_impl::index_in(t, v);
+      const int i = corner_of(t, v);
       const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
       scratch.slot[a] = f;
       scratch.slot_stamp[a] = s;
@@ -883,13 +882,13 @@ public:
     int start = -1;
     for(int f : fv) {
       const Triangle& t = m_faces[f];
-      const int a = t[(progressive_mesh_impl::index_in(t, v) + 1) % 3];
+      const int a = t[(corner_of(t, v) + 1) % 3];
       if(scratch.pred_stamp[a] != s) { start = a; break; }
     }
     star.closed = (start < 0);
     if(star.closed) {
       const Triangle& t = m_faces[fv.front()];
-      start = t[(progressive_mesh_impl::index_in(t, v) + 1) % 3];
+      start = t[(corner_of(t, v) + 1) % 3];
     }
     int n = start;
     for(std::size_t steps = 0; steps <= fv.size(); ++steps) {
@@ -899,7 +898,7 @@ public:
       scratch.slot_stamp[n] = 0;            // each face once, even on broken input
       star.faces.push_back(f);
       const Triangle& t = m_faces[f];
-      n = t[(progressive_mesh_impl::index_in(t, v) + 2) % 3];
+      n = t[(corner_of(t, v) + 2) % 3];
       if(n == start) break;
     }
   }

@@ -341,12 +341,10 @@ private:
       for(int f : faces)
       {
         const Triangle& t = m_replay->face(f);
-        m_offset[3 * f + index_of(t, vertex)] += turns;
+        m_offset[3 * f + corner_of(t, vertex)] += turns;
       }
   }
 
-  /// The corner of `t` at `v`, a vertex of it; without a branch (see `lift_ring`).
-  static int index_of(const Triangle& t, int v) { return (t[1] == v) + 2 * (t[2] == v); }
 
   /// Whether every face of `star` stays strictly positive, decided exactly on the stored
   /// (u, v) as the checker decides it, once `vertex` is moved as `move_vertex(vertex, du, v)`
@@ -377,8 +375,8 @@ private:
   }
 
   /// The 1-ring of `vertex` lifted next to it: x in unrolled units relative to the
-  /// vertex, y = v. Written in place, with corners found without a branch (52k-face
-  /// armadillo, one core: the splits 4 % shorter than with `push_back` and branches).
+  /// vertex, y = v. Written in place (52k-face armadillo, one core: with `push_back`, and
+  /// a branch per corner, the splits took 4 % longer).
   template <class Star>
   void lift_ring(int vertex, const Star& star, double scale, Lifted_ring& ring) const
   {
@@ -394,7 +392,7 @@ private:
     const double u = m_u[vertex];
     const auto put = [&](std::size_t k, int f, int neighbour) {
       const Triangle& t = m_replay->face(f);
-      const int i = index_of(t, vertex), j = index_of(t, neighbour);
+      const int i = corner_of(t, vertex), j = corner_of(t, neighbour);
       const double du = (m_u[neighbour] + m_offset[3 * f + j]) - (u + m_offset[3 * f + i]);
       ring.points[k] = {period * du, m_v[neighbour]};
       ring.points_3[k] = m_mesh.points[neighbour];
@@ -820,10 +818,10 @@ private:
         const int jb = (tg[0] == b ? 0 : (tg[1] == b ? 1 : (tg[2] == b ? 2 : -1)));
         if(jb < 0)
           continue;
-        m_offset[3 * f + i] = m_offset[3 * g + index_of(tg, a)];
+        m_offset[3 * f + i] = m_offset[3 * g + corner_of(tg, a)];
         m_offset[3 * f + (i + 1) % 3] = m_offset[3 * g + jb];
         const int other = (c == s.removed) ? s.kept : s.removed;
-        m_offset[3 * f + (i + 2) % 3] = m_offset[3 * f + index_of(t, other)];
+        m_offset[3 * f + (i + 2) % 3] = m_offset[3 * f + corner_of(t, other)];
         return;
       }
     }
