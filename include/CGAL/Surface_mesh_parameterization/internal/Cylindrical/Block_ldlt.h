@@ -84,28 +84,14 @@ public:
     const int n = m_blocks;
     for(int k = 0; k < n; ++k)
     {
-      // the pattern of row k of L, in the order its entries must be computed
-      int top = n;
-      m_tag[k] = k;
       const int diagonal = m_upper_outer[k + 1] - 1;
       for(int p = m_upper_outer[k]; p < diagonal; ++p)
-      {
-        int i = m_upper_row[p];
-        add(m_y[i], m_upper_value[p]);
-        int length = 0;
-        for(; m_tag[i] != k; i = m_parent[i])
-        {
-          m_stack[length++] = i;
-          m_tag[i] = k;
-        }
-        while(length > 0)
-          m_stack[--top] = m_stack[--length];
-      }
+        add(m_y[m_upper_row[p]], m_upper_value[p]);
       const Block& a_kk = m_upper_value[diagonal];
       double d00 = a_kk[0], d10 = a_kk[1], d11 = a_kk[3];
-      for(; top < n; ++top)
+      for(int q = m_row_outer[k]; q < m_row_outer[k + 1]; ++q)
       {
-        const int i = m_stack[top];
+        const int i = m_row_pattern[q];
         const Block y = m_y[i]; // L(0:k-1,0:k-1) D solved for column k: block (i, k)
         m_y[i] = Block{};
         const int end = m_l_outer[i] + m_l_count[i];
@@ -340,18 +326,18 @@ private:
   {
     const int n = m_blocks;
     m_parent.assign(n, -1);
-    m_tag.assign(n, -1);
     m_l_count.assign(n, 0);
+    std::vector<int> tag(n, -1);
     for(int k = 0; k < n; ++k)
     {
-      m_tag[k] = k;
+      tag[k] = k;
       for(int p = m_upper_outer[k]; p < m_upper_outer[k + 1] - 1; ++p)
-        for(int i = m_upper_row[p]; m_tag[i] != k; i = m_parent[i])
+        for(int i = m_upper_row[p]; tag[i] != k; i = m_parent[i])
         {
           if(m_parent[i] == -1)
             m_parent[i] = k;
           ++m_l_count[i];
-          m_tag[i] = k;
+          tag[i] = k;
         }
     }
     m_l_outer.assign(n + 1, 0);
@@ -361,8 +347,39 @@ private:
     m_l_value.assign(m_l_outer[n], Block{});
     m_d_inverse.assign(n, Block{});
     m_y.assign(n, Block{});
-    m_stack.assign(n, 0);
     m_z.assign(n, std::array<double, 2>{{0, 0}});
+    row_patterns();
+  }
+
+  // The pattern of each row of L in the order the factorization computes its entries
+  // (those of row k come from the elimination tree's paths up from the rows of column k
+  // of the matrix): it depends on the pattern alone, so it is found once here rather than
+  // in each factorization (52k-face armadillo, one core: the splits 1.4 % shorter).
+  void row_patterns()
+  {
+    const int n = m_blocks;
+    std::vector<int> tag(n, -1), stack(n);
+    m_row_outer.assign(n + 1, 0);
+    m_row_pattern.clear();
+    m_row_pattern.reserve(m_l_outer[n]);
+    for(int k = 0; k < n; ++k)
+    {
+      int top = n;
+      tag[k] = k;
+      for(int p = m_upper_outer[k]; p < m_upper_outer[k + 1] - 1; ++p)
+      {
+        int length = 0;
+        for(int i = m_upper_row[p]; tag[i] != k; i = m_parent[i])
+        {
+          stack[length++] = i;
+          tag[i] = k;
+        }
+        while(length > 0)
+          stack[--top] = stack[--length];
+      }
+      m_row_pattern.insert(m_row_pattern.end(), stack.begin() + top, stack.end());
+      m_row_outer[k + 1] = static_cast<int>(m_row_pattern.size());
+    }
   }
 
   void scatter(const double* values)
@@ -388,10 +405,9 @@ private:
   std::vector<Block> m_upper_value;
   std::vector<int> m_target, m_mirror;                  // per entry of the input: where it goes
   std::vector<int> m_parent, m_l_outer, m_l_count, m_l_row;
+  std::vector<int> m_row_outer, m_row_pattern;          // each row's pattern of L, in order
   std::vector<Block> m_l_value, m_d_inverse;
-  // scratch of a factorization; a node's tag is only read after this factorization set it
-  std::vector<Block> m_y;
-  std::vector<int> m_tag, m_stack;
+  std::vector<Block> m_y;                               // scratch of a factorization
   mutable std::vector<std::array<double, 2>> m_z;
 };
 
