@@ -312,6 +312,51 @@ TEST(BlockLdlt, SolvesAMatrixWithoutPairs)
   }
 }
 
+// The flops of a factorization per solve, from the factor's structure: a scalar column
+// with c entries (its diagonal included) costs c^2 to compute and 4c to solve with. A
+// factor of B dense 2x2 blocks with nothing between them has columns of 2 and 1 entries:
+// 5 / 12. A dense matrix of B blocks has columns of 2B, 2B - 1, ..., 1 entries, whatever
+// the order: (4B + 1) / 12, the scalar factor's value too. On a Newton-like system the
+// blocks count what the scalar factor of the same ordering stores, within its fill.
+TEST(BlockLdlt, FactorizationPerSolveCountsTheFactorsFlops)
+{
+  const int b = 5, n = 2 * b;
+  Matrix diagonal_blocks(n, n), dense(n, n);
+  for(int j = 0; j < n; ++j)
+  {
+    diagonal_blocks.insert(j, j) = 4.0;
+    if(j % 2 == 0)
+      diagonal_blocks.insert(j + 1, j) = 1.0;
+    for(int i = j; i < n; ++i)
+      dense.insert(i, j) = (i == j) ? 2.0 * n : 1.0;
+  }
+  for(Matrix* m : {&diagonal_blocks, &dense})
+    m->makeCompressed();
+  CI::Block_ldlt factor;
+  factor.analyze(diagonal_blocks);
+  EXPECT_EQ(factor.blocks(), b);
+  ASSERT_TRUE(factor.factorize(diagonal_blocks));
+  EXPECT_DOUBLE_EQ(factor.factorization_per_solve(), 5.0 / 12);
+  factor.analyze(dense);
+  EXPECT_EQ(factor.blocks(), b);
+  ASSERT_TRUE(factor.factorize(dense));
+  EXPECT_DOUBLE_EQ(factor.factorization_per_solve(), (4.0 * b + 1) / 12);
+  CI::Sparse_cholesky scalar(CI::Sparse_cholesky::Simplicial), blocks(CI::Sparse_cholesky::Vertex_blocks);
+  ASSERT_TRUE(scalar.factorize(dense));
+  ASSERT_TRUE(blocks.factorize(dense));
+  EXPECT_DOUBLE_EQ(scalar.factorization_per_solve(), (2.0 * n + 1) / 12);
+  EXPECT_DOUBLE_EQ(blocks.factorization_per_solve(), scalar.factorization_per_solve());
+
+  const Block_system s = newton_like_system(SMP::Tube_shape::Knot, 2000, 3);
+  CI::Sparse_cholesky newton_scalar(CI::Sparse_cholesky::Simplicial), newton_blocks(CI::Sparse_cholesky::Vertex_blocks);
+  ASSERT_TRUE(newton_scalar.factorize(s.lower));
+  ASSERT_TRUE(newton_blocks.factorize(s.lower));
+  const double ratio = newton_blocks.factorization_per_solve() / newton_scalar.factorization_per_solve();
+  EXPECT_GT(newton_blocks.factorization_per_solve(), 2.0); // a sparse factor's columns are longer than one entry
+  EXPECT_GT(ratio, 0.9);
+  EXPECT_LT(ratio, 1.1);
+}
+
 // Conjugate gradients with the two-level preconditioner solve to the tolerance they are
 // given, checked on the residual of the matrix itself, and a mesh 16 times finer takes
 // about as many iterations: the coarse level removes the smooth error that a smoother
