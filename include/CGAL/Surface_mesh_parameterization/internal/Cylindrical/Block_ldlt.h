@@ -320,48 +320,20 @@ private:
       }
   }
 
-  // The elimination tree and the blocks per column of L (Liu's algorithm, as in Eigen's
-  // SimplicialCholeskyBase::analyzePattern_preordered, on blocks).
+  // The elimination tree, the blocks per column of L (Liu's algorithm, as in Eigen's
+  // SimplicialCholeskyBase::analyzePattern_preordered, on blocks), and the pattern of each
+  // row of L in the order the factorization computes its entries: row k's are the paths
+  // up the tree from the rows of column k of the matrix, each reversed, the last path
+  // first. They depend on the pattern alone, so they are found once here rather than in
+  // each factorization (52k-face armadillo, one core: the splits 1.4 % shorter).
   void symbolic()
   {
     const int n = m_blocks;
     m_parent.assign(n, -1);
     m_l_count.assign(n, 0);
-    std::vector<int> tag(n, -1);
-    for(int k = 0; k < n; ++k)
-    {
-      tag[k] = k;
-      for(int p = m_upper_outer[k]; p < m_upper_outer[k + 1] - 1; ++p)
-        for(int i = m_upper_row[p]; tag[i] != k; i = m_parent[i])
-        {
-          if(m_parent[i] == -1)
-            m_parent[i] = k;
-          ++m_l_count[i];
-          tag[i] = k;
-        }
-    }
-    m_l_outer.assign(n + 1, 0);
-    for(int k = 0; k < n; ++k)
-      m_l_outer[k + 1] = m_l_outer[k] + m_l_count[k];
-    m_l_row.assign(m_l_outer[n], 0);
-    m_l_value.assign(m_l_outer[n], Block{});
-    m_d_inverse.assign(n, Block{});
-    m_y.assign(n, Block{});
-    m_z.assign(n, std::array<double, 2>{{0, 0}});
-    row_patterns();
-  }
-
-  // The pattern of each row of L in the order the factorization computes its entries
-  // (those of row k come from the elimination tree's paths up from the rows of column k
-  // of the matrix): it depends on the pattern alone, so it is found once here rather than
-  // in each factorization (52k-face armadillo, one core: the splits 1.4 % shorter).
-  void row_patterns()
-  {
-    const int n = m_blocks;
-    std::vector<int> tag(n, -1), stack(n);
     m_row_outer.assign(n + 1, 0);
     m_row_pattern.clear();
-    m_row_pattern.reserve(m_l_outer[n]);
+    std::vector<int> tag(n, -1), stack(n);
     for(int k = 0; k < n; ++k)
     {
       int top = n;
@@ -371,8 +343,11 @@ private:
         int length = 0;
         for(int i = m_upper_row[p]; tag[i] != k; i = m_parent[i])
         {
-          stack[length++] = i;
+          if(m_parent[i] == -1)
+            m_parent[i] = k;
+          ++m_l_count[i];
           tag[i] = k;
+          stack[length++] = i;
         }
         while(length > 0)
           stack[--top] = stack[--length];
@@ -380,6 +355,14 @@ private:
       m_row_pattern.insert(m_row_pattern.end(), stack.begin() + top, stack.end());
       m_row_outer[k + 1] = static_cast<int>(m_row_pattern.size());
     }
+    m_l_outer.assign(n + 1, 0);
+    for(int k = 0; k < n; ++k)
+      m_l_outer[k + 1] = m_l_outer[k] + m_l_count[k];
+    m_l_row.assign(m_l_outer[n], 0);
+    m_l_value.assign(m_l_outer[n], Block{});
+    m_d_inverse.assign(n, Block{});
+    m_y.assign(n, Block{});
+    m_z.assign(n, std::array<double, 2>{{0, 0}});
   }
 
   void scatter(const double* values)

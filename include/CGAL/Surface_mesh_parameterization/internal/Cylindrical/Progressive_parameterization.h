@@ -345,7 +345,6 @@ private:
       }
   }
 
-
   /// Whether every face of `star` stays strictly positive, decided exactly on the stored
   /// (u, v) as the checker decides it, once `vertex` is moved as `move_vertex(vertex, du, v)`
   /// would move it: a point inside the kernel of the relative, unrolled ring can still
